@@ -73,7 +73,7 @@ int runReduce(const Args& args) {
               "      a new node at C tied to all nodes within R\n"
               "  rbe3 (default) interpolates without stiffening the bore; rbe2 makes it rigid.\n"
               "e.g. ftb reduce rod.bdf --units mm-t-s --supernode big@bore=0,0,0:0,0,1:17\n"
-              "       --supernode small@bore=0,105,0:0,0,1:8.5 --cutoff-hz 5000");
+              "       --supernode small@bore=0,105,0:0,0,1:8.5 --cutoff-hz 20000");
   cli.option("--supernode", "SPEC", "a supernode (see above)", true);
   cli.option("--modes", "N", "fixed-interface modes to keep (default 20)");
   cli.option("--cutoff-hz", "F", "keep every fixed-interface mode below F Hz instead");
@@ -192,11 +192,17 @@ int runReduce(const Args& args) {
             ? "(mesh node)"
             : (s.spider + " spider, " + std::to_string(s.spider_node_count) + " nodes").c_str(),
         static_cast<int>(s.components.size()), vec(s.position).c_str());
-  std::printf("fixed-interface modes (%s): %s Hz\n",
-              settings.cutoff_hz > 0.0
-                  ? ("below " + fmt("%.6g", settings.cutoff_hz) + " Hz").c_str()
-                  : ("count " + std::to_string(settings.modes)).c_str(),
-              list(part.mode_frequencies_hz, 0, 30).c_str());
+  const std::string which = settings.cutoff_hz > 0.0
+                                ? "below " + fmt("%.6g", settings.cutoff_hz) + " Hz"
+                                : "count " + std::to_string(settings.modes);
+  if (part.mode_count == 0) {
+    // Legal (a quasi-static part), but rarely what was meant: say how to get modes.
+    std::printf("fixed-interface modes (%s): none, the part moves by its static modes only%s\n",
+                which.c_str(), settings.cutoff_hz > 0.0 ? " (raise --cutoff-hz to keep some)" : "");
+  } else {
+    std::printf("fixed-interface modes (%s): %s Hz\n", which.c_str(),
+                list(part.mode_frequencies_hz, 0, 30).c_str());
+  }
   const int rigid = part.rigid_body_residual < 1e-6 ? 6 : 0;
   std::printf("free-free modes of the reduced part: %s Hz%s\n", list(f_free, rigid, 12).c_str(),
               rigid ? " (after 6 rigid-body modes)" : "");
