@@ -46,6 +46,20 @@ Matrix4 bendingMass(double mu, double rhoI, double L, double phi) {
   return m;
 }
 
+// One bending plane of the geometric stiffness of N = 1: N ∫ N_w'ᵀ N_w' dx with the same
+// interdependent interpolation as bendingMass (the Hermite cubic at Φ = 0).
+Matrix4 bendingGeometricStiffness(double L, double phi) {
+  const double a = 36 + 60 * phi + 30 * phi * phi;
+  const double b = (4 + 5 * phi + 2.5 * phi * phi) * L * L;
+  const double c = (1 + 5 * phi + 2.5 * phi * phi) * L * L;
+  Matrix4 k;
+  k << a, 3 * L, -a, 3 * L,   //
+      3 * L, b, -3 * L, -c,   //
+      -a, -3 * L, a, -3 * L,  //
+      3 * L, -c, -3 * L, b;
+  return k / (30 * L * (1 + phi) * (1 + phi));
+}
+
 // Place a plane's 4×4 matrix at local DOFs idx with rotation signs s.
 void place(Eigen::Matrix<double, 12, 12>& K, const Matrix4& k, const int idx[4],
            const double s[4]) {
@@ -167,6 +181,32 @@ void BeamElement::mass(Matrix12& M) const {
   localMass(m);
   const Matrix12 T = blockRotation(R_);
   M.noalias() = T.transpose() * m * T;
+}
+
+Eigen::Matrix<double, 1, 12> BeamElement::axialForceRow() const {
+  // N = EA/L · e_x · (u_B − u_A): only the translations enter.
+  Eigen::Matrix<double, 1, 12> a = Eigen::Matrix<double, 1, 12>::Zero();
+  const double k = E_ * A_ / L_;
+  a.segment<3>(0) = -k * R_.row(0);
+  a.segment<3>(6) = k * R_.row(0);
+  return a;
+}
+
+void BeamElement::localGeometricStiffness(double axial_force_N, Matrix12& K_G) const {
+  K_G.setZero();
+  const double torsion = axial_force_N * (I1_ + I2_) / (A_ * L_);
+  placeTwoNode(K_G, 3, 9, torsion, -torsion);
+  const double phi1 = shearParameter(E_ * I1_, K1_, A_, G_, L_);
+  const double phi2 = shearParameter(E_ * I2_, K2_, A_, G_, L_);
+  place(K_G, axial_force_N * bendingGeometricStiffness(L_, phi1), kPlane1, kSigns1);
+  place(K_G, axial_force_N * bendingGeometricStiffness(L_, phi2), kPlane2, kSigns2);
+}
+
+void BeamElement::geometricStiffness(double axial_force_N, Matrix12& K_G) const {
+  Matrix12 k;
+  localGeometricStiffness(axial_force_N, k);
+  const Matrix12 T = blockRotation(R_);
+  K_G.noalias() = T.transpose() * k * T;
 }
 
 BeamElement::Vector12 BeamElement::localEndForces(const Vector12& u_basic) const {

@@ -636,20 +636,23 @@ Eigen::MatrixXd CraigBampton::Impl::surfaceStress(const Eigen::MatrixXd& U_full)
 // Q_c the six symmetric products for σ_c = xx, yy, zz, xy, yz, zx. Stacking the upper triangles
 // of Q_c as columns and the stresses of all fields as rows turns the sum over a block of points
 // into one dense product, (n(n+1)/2 × 6P)(6P × fields) — 20× faster than assembling K_G of each
-// field and projecting it. Beams carry no geometric stiffness (as in FeAssembly).
+// field and projecting it. A beam's K_G is linear in its axial force N (BeamElement), so it adds
+// one more such column: Q = Ψ_eᵀ K_G(N = 1) Ψ_e (Ψ_e the basis at its 12 DOFs) with the row of
+// the fields' axial forces N_f = a · [Ψ_e, U_e] — the same as FeAssembly::geometricStiffness.
 std::vector<Eigen::MatrixXd> CraigBampton::Impl::reducedGeometricStiffness(
     const Eigen::MatrixXd& Psi, const Eigen::MatrixXd& U) const {
   const int n = static_cast<int>(Psi.cols());
   const int nf = n + static_cast<int>(U.cols());
   const int ntri = n * (n + 1) / 2;
-  // Points per block: Q of about 2²² doubles (32 MB) whatever n is.
-  const int block = std::max(16, (1 << 22) / std::max(1, 6 * ntri));
-  Eigen::MatrixXd Q(ntri, 6 * block), S(6 * block, nf);
+  // Columns per block (six per solid stress point, one per beam): Q of about 2²² doubles
+  // (32 MB) whatever n is.
+  const int block = 6 * std::max(16, (1 << 22) / std::max(1, 6 * ntri));
+  Eigen::MatrixXd Q(ntri, block), S(block, nf);
   Eigen::MatrixXd KG = Eigen::MatrixXd::Zero(ntri, nf);
-  int used = 0;
+  int used = 0;  // columns of Q (rows of S) filled
   const auto flush = [&]() {
     if (used == 0) return;
-    KG.noalias() += Q.leftCols(6 * used) * S.topRows(6 * used);
+    KG.noalias() += Q.leftCols(used) * S.topRows(used);
     used = 0;
   };
   Eigen::MatrixXd E[3], A[3], P[6];
@@ -683,13 +686,13 @@ std::vector<Eigen::MatrixXd> CraigBampton::Impl::reducedGeometricStiffness(
       eps.row(4) = A[2].row(1) + A[1].row(2);
       eps.row(5) = A[0].row(2) + A[2].row(0);
       sig.noalias() = D * eps;
-      S.middleRows(6 * used, 6) = sig;
+      S.middleRows(used, 6) = sig;
       // P_ab = A_aᵀ A_b over the basis columns: xx, yy, zz, then xy, yz, zx (+ transposes).
       static const int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
       for (int c = 0; c < 6; ++c)
         P[c].noalias() = dv * A[pair[c][0]].leftCols(n).transpose() * A[pair[c][1]].leftCols(n);
       for (int c = 0; c < 6; ++c) {
-        double* q = Q.col(6 * used + c).data();
+        double* q = Q.col(used + c).data();
         const Eigen::MatrixXd& p = P[c];
         if (c < 3) {
           for (int l = 0; l < n; ++l)
@@ -701,8 +704,29 @@ std::vector<Eigen::MatrixXd> CraigBampton::Impl::reducedGeometricStiffness(
               *q++ = p(i, l) + p(l, i);
         }
       }
-      if (++used == block) flush();
+      used += 6;
+      if (used + 6 > block) flush();
     }
+  }
+  const auto& beams = fe->beams();
+  Eigen::Matrix<double, 12, Eigen::Dynamic> Xe(12, nf), G(12, n);
+  Eigen::MatrixXd Pe(n, n);
+  BeamElement::Matrix12 KG1;
+  for (int e = 0; e < static_cast<int>(beams.size()); ++e) {
+    const int* ed = fe->beamDofs(e);
+    for (int r = 0; r < 12; ++r) {
+      Xe.row(r).head(n) = Psi.row(ed[r]);
+      Xe.row(r).tail(nf - n) = U.row(ed[r]);
+    }
+    beams[e].geometricStiffness(1.0, KG1);
+    G.noalias() = KG1 * Xe.leftCols(n);
+    Pe.noalias() = Xe.leftCols(n).transpose() * G;
+    S.row(used).noalias() = beams[e].axialForceRow() * Xe;
+    double* q = Q.col(used).data();
+    for (int l = 0; l < n; ++l)
+      for (int i = 0; i <= l; ++i)
+        *q++ = Pe(i, l);
+    if (++used + 6 > block) flush();
   }
   flush();
   std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(nf), Eigen::MatrixXd(n, n));

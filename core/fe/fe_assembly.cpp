@@ -443,12 +443,8 @@ void FeAssembly::assembleMatrices(const AssemblyOptions& options) {
     beams_[i].mass(mb);
     const int* nodes = &beam_nodes_[2 * i];
     if (frames) {
-      BeamElement::Matrix12 F = BeamElement::Matrix12::Zero();
-      for (int a = 0; a < 2; ++a)
-        for (int h = 0; h < 2; ++h)
-          F.block<3, 3>(6 * a + 3 * h, 6 * a + 3 * h) = dofs_.nodeAxes(nodes[a]);
-      kb = (F.transpose() * kb * F).eval();
-      mb = (F.transpose() * mb * F).eval();
+      rotateBeamToNodalFrames(static_cast<int>(i), kb);
+      rotateBeamToNodalFrames(static_cast<int>(i), mb);
     }
     scatter(nodes, 2, 6, kb.data(), 12, kv);
     scatterMass(nodes, 2, 6, mb.data(), 12);
@@ -508,6 +504,27 @@ void FeAssembly::solidDisplacements(int i, const Eigen::VectorXd& u_full,
   }
 }
 
+void FeAssembly::beamDisplacements(int i, const Eigen::VectorXd& u_full,
+                                   BeamElement::Vector12& u_e) const {
+  const int* dofs = beamDofs(i);
+  const int* nodes = &beam_nodes_[2 * i];
+  for (int a = 0; a < 2; ++a)
+    for (int h = 0; h < 2; ++h) {
+      const int d = 6 * a + 3 * h;
+      const Eigen::Vector3d u(u_full[dofs[d]], u_full[dofs[d + 1]], u_full[dofs[d + 2]]);
+      u_e.segment<3>(d) = dofs_.nodeAxes(nodes[a]) * u;
+    }
+}
+
+void FeAssembly::rotateBeamToNodalFrames(int i, BeamElement::Matrix12& Ke) const {
+  BeamElement::Matrix12 F = BeamElement::Matrix12::Zero();
+  for (int a = 0; a < 2; ++a)
+    for (int h = 0; h < 2; ++h)
+      F.block<3, 3>(6 * a + 3 * h, 6 * a + 3 * h) = dofs_.nodeAxes(beam_nodes_[2 * i + a]);
+  const BeamElement::Matrix12 tmp = Ke * F;
+  Ke.noalias() = F.transpose() * tmp;
+}
+
 void FeAssembly::solidStressOperator(int i, Eigen::MatrixXd& S_full) const {
   solids_[i].nodalStressOperator(S_full);
   if (!dofs_.hasNodalFrames()) return;
@@ -525,12 +542,20 @@ SparseMatrix FeAssembly::geometricStiffness(const Eigen::VectorXd& u_full) const
     solidDisplacements(static_cast<int>(i), u_full, u_e);
     solids_[i].stressAtIntegrationPoints(u_e, sigma[i]);
   }
-  return geometricStiffness(sigma);
+  std::vector<double> beam_axial_N(beams_.size());
+  BeamElement::Vector12 u_b;
+  for (size_t i = 0; i < beams_.size(); ++i) {
+    beamDisplacements(static_cast<int>(i), u_full, u_b);
+    beam_axial_N[i] = beams_[i].axialForce(u_b);
+  }
+  return geometricStiffness(sigma, beam_axial_N);
 }
 
-SparseMatrix FeAssembly::geometricStiffness(
-    const std::vector<SolidElement::StressSet>& sigma) const {
+SparseMatrix FeAssembly::geometricStiffness(const std::vector<SolidElement::StressSet>& sigma,
+                                            const std::vector<double>& beam_axial_N) const {
   FTB_DEMAND(sigma.size() == solids_.size(), "one stress set per solid element");
+  FTB_DEMAND(beam_axial_N.empty() || beam_axial_N.size() == beams_.size(),
+             "one axial force per beam element (or none)");
   SparseMatrix KG = emptyLikeK();
   SolidElement::Matrix ke;
   for (size_t i = 0; i < solids_.size(); ++i) {
@@ -538,6 +563,12 @@ SparseMatrix FeAssembly::geometricStiffness(
     if (dofs_.hasNodalFrames()) rotateSolidToNodalFrames(static_cast<int>(i), ke);
     scatter(&solid_nodes_[solid_dof_start_[i] / 3], solids_[i].nodeCount(), 3, ke.data(),
             static_cast<int>(ke.rows()), KG.valuePtr());
+  }
+  BeamElement::Matrix12 kb;
+  for (size_t i = 0; i < beam_axial_N.size(); ++i) {
+    beams_[i].geometricStiffness(beam_axial_N[i], kb);
+    if (dofs_.hasNodalFrames()) rotateBeamToNodalFrames(static_cast<int>(i), kb);
+    scatter(&beam_nodes_[2 * i], 2, 6, kb.data(), 12, KG.valuePtr());
   }
   return KG;
 }

@@ -100,15 +100,21 @@ class FeAssembly {
   const int* beamDofs(int i) const { return &beam_dofs_[12 * i]; }
   /// Element displacements of solid `i` in basic axes, gathered from a full vector.
   void solidDisplacements(int i, const Eigen::VectorXd& u_full, SolidElement::Vector& u_e) const;
+  /// The 12 element displacements of beam `i` in basic axes, gathered from a full vector.
+  void beamDisplacements(int i, const Eigen::VectorXd& u_full, BeamElement::Vector12& u_e) const;
   /// S_full with [σ_node1; σ_node2; ...] = S_full · u_full[solidDofs(i)] (the nodal stress
   /// operator of the element including the rotation from the nodes' CD frames).
   void solidStressOperator(int i, Eigen::MatrixXd& S_full) const;
 
   /// Full-size K_G (same layout as K) of the stress state of the displacement field u_full,
-  /// summed over the solid elements (beams contribute no geometric stiffness).
+  /// summed over the solid elements (stresses at their integration points) and the beams
+  /// (their axial forces; BeamElement::geometricStiffness).
   SparseMatrix geometricStiffness(const Eigen::VectorXd& u_full) const;
-  /// Full-size K_G for given stresses: sigma[i] at the integration points of solid i.
-  SparseMatrix geometricStiffness(const std::vector<SolidElement::StressSet>& sigma) const;
+  /// Full-size K_G for given stresses: sigma[i] at the integration points of solid i, and
+  /// beam_axial_N[i] the axial force of beam i (tension positive). An empty beam_axial_N means
+  /// the solids alone (the beams' share is then left out).
+  SparseMatrix geometricStiffness(const std::vector<SolidElement::StressSet>& sigma,
+                                  const std::vector<double>& beam_axial_N = {}) const;
 
   const AssemblyTimings& timings() const { return timings_; }
 
@@ -125,6 +131,8 @@ class FeAssembly {
   void scatterMass(const int* nodes, int n, int per_node, const double* Me, int ld);
   void assembleMatrices(const AssemblyOptions& options);
   void rotateSolidToNodalFrames(int i, SolidElement::Matrix& Ke) const;
+  /// Ke (basic axes) → the CD frames of the beam's two nodes: Fᵀ Ke F.
+  void rotateBeamToNodalFrames(int i, BeamElement::Matrix12& Ke) const;
   SparseMatrix emptyLikeK() const;
 
   DofMap dofs_;

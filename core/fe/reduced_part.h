@@ -33,8 +33,8 @@
 // Geometric stiffness (stress stiffening; Wallrapp, Mech. Struct. Mach. 22(3), 1994):
 //   K_G(σ(r)) ≈ Σⱼ rⱼ kg_basis[j] + Σ_L c_L kg_load[L]
 // kg_basis[j] = Ψᵀ K_G(σ(ψⱼ)) Ψ, the reduced geometric stiffness of the stress of basis vector j
-// at unit amplitude (solid elements; beams carry no K_G in FeAssembly, so a beam-only part has
-// zero matrices). K_G is contracted element by element with the basis, never assembled. The twelve
+// at unit amplitude (solid elements from their stresses, CBAR/CBEAM from their axial forces; see
+// beam_element.h). K_G is contracted element by element with the basis, never assembled. The twelve
 // unit inertia load cases L are the d'Alembert body forces −ρ a(X) of a frame motion with unit
 // acceleration a₀ (3), unit angular acceleration α (3) and unit products ωₐω_b of the angular
 // velocity (6: ω×(ω×X) = Σₐ ωₐ²(Xₐeₐ − X) + Σ_{a<b} ωₐω_b(Xₐe_b + X_b eₐ)), all in frame axes about

@@ -36,7 +36,8 @@ namespace ftb::fe {
 
 constexpr std::uint32_t kReducedPartFormatVersion = 1;
 /// Bump when the reduction computes something differently (invalidates every cache).
-constexpr std::uint32_t kReductionAlgorithmVersion = 1;
+/// 2: beams contribute to kg_basis and kg_load (axial-force geometric stiffness).
+constexpr std::uint32_t kReductionAlgorithmVersion = 2;
 
 /// The cache key of a reduction.
 ContentHash::Digest reductionKey(const FeModel& model,

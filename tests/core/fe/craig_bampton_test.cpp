@@ -110,6 +110,22 @@ Eigen::MatrixXd without(const Eigen::MatrixXd& A, int first, int count) {
   return B;
 }
 
+// check(u, kg) for every field with a reduced geometric stiffness: the basis vectors past the
+// first supernode's six (nonzero ones) and the inertia load cases.
+template <class Check>
+void forEachReducedField(const CraigBampton& cb, const Check& check) {
+  const ReducedPart& p = cb.part();
+  const Eigen::MatrixXd& Psi = cb.basis();
+  for (int j = 6; j < p.size(); ++j) {
+    INFO("basis vector " << j);
+    if (Psi.col(j).norm() > 0.0) check(Psi.col(j), p.kg_basis[j]);
+  }
+  for (int L = 0; L < ReducedPart::kLoadCaseCount; ++L) {
+    INFO("load case " << ReducedPart::loadCaseNames()[L]);
+    check(cb.loadCaseDisplacements().col(L), p.kg_load[L]);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("the reduced part's mass, centre of mass and inertia equal the full model's exactly",
@@ -450,14 +466,89 @@ TEST_CASE("the reduced geometric stiffness of every field equals the projected a
     REQUIRE(expected.norm() > 0.0);
     CHECK((kg - expected).norm() <= kSameSumTolerance * expected.norm());
   };
-  for (int j = 0; j < p.size(); ++j) {
-    INFO("basis vector " << j);
-    if (Psi.col(j).norm() > 0.0 && j >= 6) check(Psi.col(j), p.kg_basis[j]);
+  forEachReducedField(cb, check);
+}
+
+TEST_CASE(
+    "the reduced geometric stiffness of a part with beams equals the projected assembled K_G, "
+    "beams included",
+    "[craig_bampton]") {
+  // The solid bar with a CBAR arm of three elements continuing obliquely from its tip spider
+  // (an RBE2, whose centre carries rotations); supernodes at the root spider and the arm's end.
+  // Two arm nodes have their own displacement frames, so the beam's frame handling is checked.
+  Bar b = makeBar(0.12, 0.02, 0.016, 4, 1, 2, true, true);
+  FeModel& m = b.model;
+  const Eigen::Vector3d x0 = m.nodes.at(b.tip).x_basic;
+  const Eigen::Vector3d arm(0.05, 0.02, -0.03);
+  Id node = b.tip;
+  Id eid = m.elements.rbegin()->first + 100;
+  for (const auto& r : m.rbe2s)
+    eid = std::max(eid, r.id + 100);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (int i = 1; i <= 3; ++i) {
+    Node n;
+    n.id = m.nodes.rbegin()->first + 1;
+    n.x_basic = x0 + (i / 3.0) * arm;
+    if (i < 3) {
+      n.cd = 7;
+      n.cd_axes = i == 1 ? R : Eigen::Matrix3d(R.transpose());
+    }
+    m.nodes[n.id] = n;
+    Element e;
+    e.id = eid++;
+    e.type = ElementType::kBeam;
+    e.card = "CBAR";
+    e.pid = 2;
+    e.nodes = {node, n.id};
+    e.orientation_basic = Eigen::Vector3d(0.2, 1.0, 0.3);
+    m.elements[e.id] = e;
+    node = n.id;
   }
-  for (int L = 0; L < ReducedPart::kLoadCaseCount; ++L) {
-    INFO("load case " << ReducedPart::loadCaseNames()[L]);
-    check(cb.loadCaseDisplacements().col(L), p.kg_load[L]);
-  }
+  const Id arm_end = node;
+  Property p;
+  p.id = 2;
+  p.kind = Property::Kind::kBeam;
+  p.card = "PBAR";
+  p.mid = 1;
+  p.A = 6e-5;
+  p.I1 = 4e-10;
+  p.I2 = 1.5e-10;
+  p.J = 5e-10;
+  m.properties[2] = p;
+
+  ReductionSettings rs;
+  rs.modes = 6;
+  rs.stress_recovery = false;
+  CraigBampton cb(m, {atNode("root", b.root), atNode("arm", arm_end)}, rs);
+  const ReducedPart& part = cb.part();
+  const FeAssembly& fe = cb.assembly();
+  REQUIRE(fe.beams().size() == 3);
+  REQUIRE(fe.dofs().hasNodalFrames());
+  const Eigen::MatrixXd& Psi = cb.basis();
+  REQUIRE(static_cast<int>(part.kg_basis.size()) == part.size());
+  REQUIRE(part.kg_load.size() == ReducedPart::kLoadCaseCount);
+  // Both sum the same element matrices in another order: rounding only.
+  constexpr double kSameSumTolerance = 1e-10;
+  double largest_beam_share = 0.0;
+  const auto check = [&](const Eigen::VectorXd& u, const Eigen::MatrixXd& kg) {
+    const Eigen::MatrixXd expected = Psi.transpose() * (fe.geometricStiffness(u) * Psi);
+    REQUIRE(expected.norm() > 0.0);
+    CHECK((kg - expected).norm() <= kSameSumTolerance * expected.norm());
+    // The beams' share: the solids-only K_G of the same field.
+    std::vector<SolidElement::StressSet> sigma(fe.solids().size());
+    SolidElement::Vector ue;
+    for (int i = 0; i < static_cast<int>(fe.solids().size()); ++i) {
+      fe.solidDisplacements(i, u, ue);
+      fe.solids()[static_cast<std::size_t>(i)].stressAtIntegrationPoints(ue, sigma[i]);
+    }
+    const Eigen::MatrixXd solids_only = Psi.transpose() * (fe.geometricStiffness(sigma) * Psi);
+    largest_beam_share =
+        std::max(largest_beam_share, (expected - solids_only).norm() / expected.norm());
+  };
+  forEachReducedField(cb, check);
+  // The arm matters: for some field the beams carry most of the reduced K_G.
+  CHECK(largest_beam_share > 0.5);
 }
 
 TEST_CASE("the second-order inertia shape integrals reproduce the box's closed forms",
