@@ -74,7 +74,7 @@ std::string markerKey(std::string_view marker) {
   return key;
 }
 
-/// Split a free-field line at commas (at most `max_tokens + 1` pieces are looked at).
+/// Split a free-field line at commas into trimmed fields (the card name is tokens[0]).
 void splitCommas(std::string_view line, std::vector<std::string_view>& tokens) {
   tokens.clear();
   std::size_t start = 0;

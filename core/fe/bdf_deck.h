@@ -65,9 +65,8 @@ class BdfDeck {
   void fields(const Card& card, std::vector<Field>& out) const;
   /// file:line of a physical line.
   SourceLocation location(int line) const;
-  /// The file name as it appears in messages (the top-level path as given, includes joined
-  /// to the directory of the including file).
-  const std::string& fileOf(int line) const { return files_[lines_[line].file]; }
+  /// The top-level file name as given (included files appear in locations joined to the
+  /// directory of the including file).
   const std::string& topFile() const { return files_.front(); }
 
  private:

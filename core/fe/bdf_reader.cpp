@@ -41,6 +41,11 @@ bool allFinite(const Eigen::Vector3d& v) {
   return v.allFinite();
 }
 
+/// Names of the grid fields G1..G20 of CTETRA, CHEXA, CPENTA (fields 3..22), for messages.
+constexpr const char* kSolidNodeNames[20] = {"G1",  "G2",  "G3",  "G4",  "G5",  "G6",  "G7",
+                                             "G8",  "G9",  "G10", "G11", "G12", "G13", "G14",
+                                             "G15", "G16", "G17", "G18", "G19", "G20"};
+
 // ------------------------------------------------------------------------------------------
 // CardReader: typed access to the fields of one card; every failure names file:line of the
 // field, the card, its id, the field number and its name.
@@ -343,8 +348,7 @@ struct BeamStage {
 struct BeamDefaults {
   int card = -1;
   Id pid = 0;
-  Orientation orientation;
-  bool basic = false;
+  Orientation orientation;  ///< its `basic` is the default OFFT of the beams
 };
 
 struct MassStage {
@@ -552,9 +556,6 @@ class Reader {
   }
 
   void readSolid(CardReader& r, int corners, int all) {
-    static const char* kNodeNames[20] = {"G1",  "G2",  "G3",  "G4",  "G5",  "G6",  "G7",
-                                         "G8",  "G9",  "G10", "G11", "G12", "G13", "G14",
-                                         "G15", "G16", "G17", "G18", "G19", "G20"};
     const Id eid = r.id(1, "EID");
     r.setId(eid);
     const Id pid = r.idOr(2, "PID", eid);  // Nastran: PID defaults to EID
@@ -563,11 +564,12 @@ class Reader {
     for (int j = 0; j < all; ++j) {
       const int k = 3 + j;
       if (j < corners) {
-        nodes[j] = r.id(k, kNodeNames[j]);
+        nodes[j] = r.id(k, kSolidNodeNames[j]);
       } else {
         // Midside nodes may be blank or 0 (absent); FTB needs all of them or none.
-        const std::int64_t g = r.integerOr(k, kNodeNames[j], 0);
-        if (g < 0) r.fail(k, kNodeNames[j], "expected a positive id, found " + std::to_string(g));
+        const std::int64_t g = r.integerOr(k, kSolidNodeNames[j], 0);
+        if (g < 0)
+          r.fail(k, kSolidNodeNames[j], "expected a positive id, found " + std::to_string(g));
         nodes[j] = g;
         if (g != 0) ++midside;
       }
@@ -583,8 +585,8 @@ class Reader {
     for (int j = 1; j < count; ++j) {
       for (int i = 0; i < j; ++i) {
         if (nodes[i] == nodes[j]) {
-          r.fail(3 + j, kNodeNames[j],
-                 "node " + str(nodes[j]) + " appears twice (also as " + kNodeNames[i] + ")");
+          r.fail(3 + j, kSolidNodeNames[j],
+                 "node " + str(nodes[j]) + " appears twice (also as " + kSolidNodeNames[i] + ")");
         }
       }
     }
@@ -639,8 +641,7 @@ class Reader {
     d.card = r.cardIndex();
     d.pid = r.idOr(2, "PID", 0);
     d.orientation = readOrientation(r, 5);
-    d.basic = readOfft(r, false);
-    d.orientation.basic = d.basic;
+    d.orientation.basic = readOfft(r, false);
     r.endsAt(8);
   }
 
@@ -660,7 +661,7 @@ class Reader {
              "give X1, X2, X3 or an orientation node G0 (or a " +
                  std::string(cbeam ? "BEAMOR" : "BAROR") + " entry)");
     }
-    o.basic = readOfft(r, defaults.basic);
+    o.basic = readOfft(r, defaults.orientation.basic);
     static const char* kPinNames[2] = {"PA", "PB"};
     for (int k = 9; k <= 10; ++k) {
       if (!r.blank(k) && r.integerOr(k, kPinNames[k - 9], 0) != 0) {
@@ -705,16 +706,16 @@ class Reader {
     }
   }
 
-  Property& newProperty(CardReader& r, Id pid, Property::Kind kind, Id mid) {
+  /// Enter `p` (beams: its section constants already set) as property `pid` of card `r`.
+  void newProperty(CardReader& r, Id pid, Property::Kind kind, Id mid, Property p = {}) {
     checkNewProperty(r, pid);
     property_cards_[pid] = r.cardIndex();
-    Property& p = model_.properties[pid];
     p.id = pid;
     p.kind = kind;
     p.mid = mid;
     p.card = r.name();
     p.where = r.where();
-    return p;
+    model_.properties.emplace(pid, std::move(p));
   }
 
   void readPsolid(CardReader& r) {
@@ -758,19 +759,7 @@ class Reader {
     p.I12 = r.realOr(19, "I12", 0.0);
     r.endsAt(19);
     checkSectionConstants(r, p, 4, 19);
-    Property& stored = newProperty(r, pid, Property::Kind::kBeam, mid);
-    copySection(p, stored);
-  }
-
-  static void copySection(const Property& from, Property& to) {
-    to.A = from.A;
-    to.I1 = from.I1;
-    to.I2 = from.I2;
-    to.I12 = from.I12;
-    to.J = from.J;
-    to.K1 = from.K1;
-    to.K2 = from.K2;
-    to.nsm = from.nsm;
+    newProperty(r, pid, Property::Kind::kBeam, mid, std::move(p));
   }
 
   /// Reads `n` DIMi starting at field k into dim; all must be positive.
@@ -851,8 +840,7 @@ class Reader {
       if (tapered) warnTapered(r);
     }
     r.endsAt(last);
-    Property& stored = newProperty(r, pid, Property::Kind::kBeam, mid);
-    copySection(p, stored);
+    newProperty(r, pid, Property::Kind::kBeam, mid, std::move(p));
   }
 
   void warnTapered(CardReader& r) {
@@ -920,8 +908,7 @@ class Reader {
            "are not modelled by FTB and are ignored");
     }
     r.endsAt(k + 15);
-    Property& stored = newProperty(r, pid, Property::Kind::kBeam, mid);
-    copySection(p, stored);
+    newProperty(r, pid, Property::Kind::kBeam, mid, std::move(p));
   }
 
   void readMat1(CardReader& r) {
@@ -1369,9 +1356,6 @@ class Reader {
   }
 
   void checkSolids() {
-    static const char* kNodeNames[20] = {"G1",  "G2",  "G3",  "G4",  "G5",  "G6",  "G7",
-                                         "G8",  "G9",  "G10", "G11", "G12", "G13", "G14",
-                                         "G15", "G16", "G17", "G18", "G19", "G20"};
     Id last_pid = 0;  // elements come in runs of one property: look it up once per run
     for (const auto& [eid, card, element] : element_cards_) {
       const Element& e = *element;
@@ -1391,7 +1375,7 @@ class Reader {
         const std::ptrdiff_t i = nodeIndex(e.nodes[j]);
         if (i < 0) {
           CardReader r = reopen(card, eid);
-          nodeOrFail(e.nodes[j], r, 3 + static_cast<int>(j), kNodeNames[j]);
+          nodeOrFail(e.nodes[j], r, 3 + static_cast<int>(j), kSolidNodeNames[j]);
         }
         used_[static_cast<std::size_t>(i)] = 1;
       }
