@@ -48,6 +48,11 @@ DynamicSolver::DynamicSolver(Mechanism& mechanism, SolverSettings settings, Solv
     bodies_.push_back(std::move(s));
     n_ += d;
   }
+  auto slotOf = [&](const Body& b) {
+    for (size_t k = 0; k < bodies_.size(); ++k)
+      if (bodies_[k].body == &b) return static_cast<int>(k);
+    return -1;
+  };
   for (const auto& j : mech_.joints()) {
     JointSlot s;
     s.joint = j.get();
@@ -57,6 +62,8 @@ DynamicSolver::DynamicSolver(Mechanism& mechanism, SolverSettings settings, Solv
     s.dofs_i = j->bodyI().dofCount();
     s.off_j = j->bodyJ().dofOffset();
     s.dofs_j = j->bodyJ().dofCount();
+    s.slot_i = slotOf(j->bodyI());
+    s.slot_j = slotOf(j->bodyJ());
     joints_.push_back(s);
     m_ += s.count;
   }
@@ -251,16 +258,16 @@ void DynamicSolver::assembleMatrix(double c_u, double c_z, bool tangent_map) {
       fe->addTangent(c_u, c_z, S);
   }
   // Constraint rows G·T (variation of Φ with the increment, through the exponential map) and
-  // columns Gᵀ (the multipliers' virtual work).
+  // columns Gᵀ (the multipliers' virtual work). T depends on the body only: once per body.
+  if (tangent_map)
+    for (BodySlot& s : bodies_)
+      s.T = tangentSO3(delta_.segment<3>(s.offset + 3));
   using Row = Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
-  auto put = [&](int row, int off, int dofs, const Row& g) {
+  auto put = [&](int row, int off, int dofs, int slot, const Row& g) {
     A_.block(off, row, dofs, 1) = g.transpose();
     auto dst = A_.row(row).segment(off, dofs);
     dst = g;
-    if (tangent_map) {
-      const Mat3 T = tangentSO3(delta_.segment<3>(off + 3));
-      dst.segment<3>(3) = g.segment<3>(3) * T;
-    }
+    if (tangent_map) dst.segment<3>(3) = g.segment<3>(3) * bodies_[static_cast<size_t>(slot)].T;
   };
   for (const JointSlot& s : joints_) {
     for (int k = 0; k < s.count; ++k) {
@@ -273,8 +280,8 @@ void DynamicSolver::assembleMatrix(double c_u, double c_z, bool tangent_map) {
         continue;
       }
       A_(row, row) = 0.0;
-      if (s.dofs_i > 0) put(row, s.off_i, s.dofs_i, s.joint->jacobianI().row(k));
-      if (s.dofs_j > 0) put(row, s.off_j, s.dofs_j, s.joint->jacobianJ().row(k));
+      if (s.dofs_i > 0) put(row, s.off_i, s.dofs_i, s.slot_i, s.joint->jacobianI().row(k));
+      if (s.dofs_j > 0) put(row, s.off_j, s.dofs_j, s.slot_j, s.joint->jacobianJ().row(k));
     }
   }
 }

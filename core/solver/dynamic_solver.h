@@ -150,12 +150,14 @@ class DynamicSolver {
     Vec3 x_n;
     Mat3 R_n;
     VectorXd q_n, q_work;
+    Mat3 T = Mat3::Identity();  ///< T(Δ_θ) at the trial state, set by assembleMatrix
   };
   struct JointSlot {
     Joint* joint;
     int row;  ///< first row in the constraint block
     int count;
     int off_i, dofs_i, off_j, dofs_j;
+    int slot_i, slot_j;  ///< the bodies' indices in bodies_ (−1: no coordinates)
   };
   enum class Attempt { kConverged, kFailed };
 
