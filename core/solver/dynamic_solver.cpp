@@ -407,8 +407,6 @@ DynamicSolver::Attempt DynamicSolver::attemptStep(double h) {
         if (it >= 2) theta_ = theta_now;
         stats_.iterations += it;
         stats_.max_iterations_step = std::max(stats_.max_iterations_step, it);
-        last_e_d_ = e_d;
-        last_e_r_ = e_r;
         return Attempt::kConverged;
       }
       if (it >= 2) theta_ = theta_now;
@@ -467,6 +465,11 @@ void DynamicSolver::acceptStep(double h) {
     s.R_n = reortho ? orthonormalize(s.body->rotation()) : s.body->rotation();
     s.q_n = s.body->elastic();
   }
+  commitState();
+  if (hooks_) hooks_->accept(t_, h);
+}
+
+void DynamicSolver::commitState() {
   u_n_ = u_;
   udot_n_ = udot_;
   a_n_ = a_;
@@ -475,7 +478,6 @@ void DynamicSolver::acceptStep(double h) {
     s.joint->setMultipliers(lambda_.segment(s.row, s.count));
     s.joint->acceptStep();
   }
-  if (hooks_) hooks_->accept(t_, h);
 }
 
 void DynamicSolver::constraintBias(const VectorXd& w, bool acceleration) {
@@ -690,16 +692,9 @@ bool DynamicSolver::initialize(double t0) {
     setTrialState(t0);
     computeResidual();
     VectorXd rb(m_ + static_cast<int>(initial_rates_.size()));
-    VectorXd vres;
-    for (const JointSlot& s : joints_) {
-      vres.setZero(s.count);
-      s.joint->velocityResidual(vres);
-      // Φ̇ = G u + ∂Φ/∂t; the target is G u = −∂Φ/∂t.
-      VectorXd Gu = VectorXd::Zero(s.count);
-      if (s.dofs_i > 0) Gu += s.joint->jacobianI() * u_.segment(s.off_i, s.dofs_i);
-      if (s.dofs_j > 0) Gu += s.joint->jacobianJ() * u_.segment(s.off_j, s.dofs_j);
-      rb.segment(s.row, s.count) = -(vres - Gu);
-    }
+    // Φ̇ = G u + ∂Φ/∂t; the target is G u = −∂Φ/∂t.
+    constraintBias(u_, false);
+    rb.head(m_) = rhs_.tail(m_);
     for (size_t e = 0; e < initial_rates_.size(); ++e)
       rb[m_ + static_cast<int>(e)] = initial_rates_[e].second;
     VectorXd u0;
@@ -716,17 +711,11 @@ bool DynamicSolver::initialize(double t0) {
   {
     udot_.setZero();
     setTrialState(t0);
-    computeResidual();  // r = g − f at u̇ = 0, λ = 0
-    VectorXd rb = VectorXd::Zero(m_ + static_cast<int>(initial_rates_.size()));
-    VectorXd ares;
-    for (const JointSlot& s : joints_) {
-      ares.setZero(s.count);
-      s.joint->accelerationResidual(ares);  // Φ̈ at u̇ = 0: the bias terms
-      rb.segment(s.row, s.count) = -ares;
-    }
+    computeResidual();            // r = g − f at u̇ = 0, λ = 0
+    constraintBias(udot_, true);  // −Φ̈ at u̇ = 0: the bias terms
     // Joints with requested initial speeds are free to accelerate: no extra rows here.
     VectorXd ud0, lam0;
-    const bool ok = solveInitialKkt(-r_, rb.head(m_), ud0, lam0);
+    const bool ok = solveInitialKkt(-r_, rhs_.tail(m_), ud0, lam0);
     if (!ok) {
       failure_.message = "the initial accelerations cannot be determined (singular system)";
       return false;
@@ -745,14 +734,7 @@ bool DynamicSolver::initialize(double t0) {
     return false;
   }
   computeResidual();
-  u_n_ = u_;
-  udot_n_ = udot_;
-  a_n_ = a_;
-  lambda_n_ = lambda_;
-  for (const JointSlot& s : joints_) {
-    s.joint->setMultipliers(lambda_.segment(s.row, s.count));
-    s.joint->acceptStep();
-  }
+  commitState();
   have_factorization_ = false;
   return true;
 }

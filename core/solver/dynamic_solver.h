@@ -169,6 +169,7 @@ class DynamicSolver {
   bool factorize();
   Attempt attemptStep(double h);
   void acceptStep(double h);
+  void commitState();             ///< the trial state becomes the committed one (solver and joints)
   void fromIncrements(double h);  ///< u, u̇, a from Δ
   double displacementNorm(const VectorXd& v) const;
   double residualNorm(std::string* worst) const;
@@ -204,7 +205,6 @@ class DynamicSolver {
   std::vector<char> active_;
   SolverStatistics stats_;
   StepFailure failure_;
-  double last_e_d_ = 0.0, last_e_r_ = 0.0;
   double theta_ = 0.5;           ///< last observed Newton contraction rate
   double roundoff_floor_ = 0.0;  ///< smallest achievable residual (virtual-work units)
   double h_eval_ = 0.0;          ///< step size being solved (0 at initialisation), for the hooks
