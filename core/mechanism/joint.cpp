@@ -6,20 +6,6 @@
 
 namespace ftb::mbs {
 
-const char* jointTypeName(JointType type) {
-  switch (type) {
-    case JointType::kRevolute:
-      return "revolute";
-    case JointType::kPrismatic:
-      return "prismatic";
-    case JointType::kBall:
-      return "ball";
-    case JointType::kFixed:
-      return "fixed";
-  }
-  return "?";
-}
-
 namespace {
 // Marker axes with z along `axis`; x is the world axis least aligned with z, made orthogonal.
 Mat3 axesFromZ(const Vec3& axis) {
@@ -133,18 +119,16 @@ void Joint::update(double t) {
     const double delta = raw - s_ref_;
     s_ = s_ref_ + (delta - kTwoPi * std::round(delta / kTwoPi));
     sdot_ = zj.dot(mi_.omega - mj_.omega);
-    sddot_ = zj.dot(mi_.alpha - mj_.alpha);
     if (has_i) gs_i_.noalias() = zj.transpose() * mi_.Jr;
     if (has_j) gs_j_.noalias() = -zj.transpose() * mj_.Jr;
   } else if (type_ == JointType::kPrismatic) {
     const Vec3 zj_dot = mj_.omega.cross(zj);
-    const Vec3 zj_ddot = mj_.alpha.cross(zj) + mj_.omega.cross(zj_dot);
     s_ = zj.dot(d);
     sdot_ = zj.dot(mi_.v - mj_.v) + zj_dot.dot(d);
-    sddot_ = zj.dot(mi_.a - mj_.a) + 2.0 * zj_dot.dot(mi_.v - mj_.v) + zj_ddot.dot(d);
     if (has_i) gs_i_.noalias() = zj.transpose() * mi_.Jp;
     if (has_j) gs_j_.noalias() = -zj.transpose() * mj_.Jp + zj.cross(d).transpose() * mj_.Jr;
   }
+  sddot_ = coordinateAcceleration();
 
   for (int k = 0; k < neq_; ++k) {
     const Equation& e = eq_[k];
@@ -183,15 +167,18 @@ void Joint::update(double t) {
 void Joint::updateAccelerations() {
   body_i_->markerKinematics(marker_i_, mi_);
   body_j_->markerKinematics(marker_j_, mj_);
+  sddot_ = coordinateAcceleration();
+}
+
+double Joint::coordinateAcceleration() const {
+  // Revolute: the relative angular acceleration about z_j; prismatic: d²(z_j·d)/dt².
   const Vec3 zj = mj_.R.col(2);
-  if (type_ == JointType::kRevolute) {
-    sddot_ = zj.dot(mi_.alpha - mj_.alpha);
-  } else if (type_ == JointType::kPrismatic) {
-    const Vec3 d = mi_.p - mj_.p;
-    const Vec3 zj_dot = mj_.omega.cross(zj);
-    const Vec3 zj_ddot = mj_.alpha.cross(zj) + mj_.omega.cross(zj_dot);
-    sddot_ = zj.dot(mi_.a - mj_.a) + 2.0 * zj_dot.dot(mi_.v - mj_.v) + zj_ddot.dot(d);
-  }
+  if (type_ == JointType::kRevolute) return zj.dot(mi_.alpha - mj_.alpha);
+  if (type_ != JointType::kPrismatic) return 0.0;
+  const Vec3 d = mi_.p - mj_.p;
+  const Vec3 zj_dot = mj_.omega.cross(zj);
+  const Vec3 zj_ddot = mj_.alpha.cross(zj) + mj_.omega.cross(zj_dot);
+  return zj.dot(mi_.a - mj_.a) + 2.0 * zj_dot.dot(mi_.v - mj_.v) + zj_ddot.dot(d);
 }
 
 void Joint::velocityResidual(VecRef out) const {

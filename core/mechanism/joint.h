@@ -36,7 +36,6 @@
 namespace ftb::mbs {
 
 enum class JointType { kRevolute, kPrismatic, kBall, kFixed };
-const char* jointTypeName(JointType type);
 
 class Joint {
  public:
@@ -107,6 +106,8 @@ class Joint {
     int sph = 0;       ///< spherical: component
   };
   void addEquation(Kind kind, int a = 0, int b = 0, int sph = 0);
+  /// s̈ from the markers' current kinematics (0 for joints without a coordinate).
+  double coordinateAcceleration() const;
 
   std::string name_;
   JointType type_;

@@ -38,18 +38,6 @@ ForceElement& Mechanism::addForce(std::unique_ptr<ForceElement> force) {
   return *forces_.back();
 }
 
-Body* Mechanism::findBody(const std::string& name) const {
-  for (const auto& b : bodies_)
-    if (b->name() == name) return b.get();
-  return nullptr;
-}
-
-Joint* Mechanism::findJoint(const std::string& name) const {
-  for (const auto& j : joints_)
-    if (j->name() == name) return j.get();
-  return nullptr;
-}
-
 void Mechanism::noteExtent(const Vec3& p_W) {
   lo_ = lo_.cwiseMin(p_W);
   hi_ = hi_.cwiseMax(p_W);

@@ -36,9 +36,6 @@ class Mechanism {
   const std::vector<std::unique_ptr<Joint>>& joints() const { return joints_; }
   const std::vector<std::unique_ptr<ForceElement>>& forces() const { return forces_; }
 
-  Body* findBody(const std::string& name) const;
-  Joint* findJoint(const std::string& name) const;
-
   /// A characteristic length [m] of the mechanism (extent of its markers and bodies, at least
   /// 1 mm), used to weigh translations against rotations in norms.
   double characteristicLength() const;
