@@ -17,9 +17,6 @@ namespace ftb::mbs {
 
 namespace {
 
-// A pivot this much smaller than the largest one means singular to working precision.
-constexpr double kSingularPivotRatio = 1e-13;
-
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// In-place LU with partial pivoting of a small dense row-major matrix (P Z = L U).
@@ -163,7 +160,7 @@ class BlockSchurSolver final : public LinearSolver {
     RowMatrix& Z = z_.matrix();
     Z = A.bottomRightCorner(m, m);
     for (Block& b : blocks_) {
-      const int d = b.size, c = static_cast<int>(b.cols.size());
+      const int d = b.size;
       // The body block is often unchanged between factorisations (a rigid body's mass matrix in
       // the projection): keep its inverse then.
       bool same = b.valid;
@@ -186,7 +183,6 @@ class BlockSchurSolver final : public LinearSolver {
         formSchurBlock<6>(b, A, n, Z);
       else
         formSchurBlock<Eigen::Dynamic>(b, A, n, Z);
-      (void)c;
     }
     return z_.factorize();
   }

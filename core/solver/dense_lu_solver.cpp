@@ -7,10 +7,6 @@ namespace ftb::mbs {
 
 namespace {
 
-// A pivot this much smaller than the largest one means the matrix is singular to working
-// precision (redundant constraints, a body without mass in some direction).
-constexpr double kSingularPivotRatio = 1e-13;
-
 class DenseLuSolver final : public LinearSolver {
  public:
   const char* name() const override { return "dense LU (Eigen)"; }

@@ -14,8 +14,6 @@ namespace {
 // klu_rcond (min/max |U_ii|) below this after a refactorisation with the old pivot order: the
 // order no longer suits the values; factorise afresh with new pivoting.
 constexpr double kRefactorRcond = 1e-10;
-// Below this even with fresh pivoting the matrix is singular to working precision.
-constexpr double kSingularRcond = 1e-13;
 
 class KluSolver final : public LinearSolver {
  public:
@@ -56,7 +54,7 @@ class KluSolver final : public LinearSolver {
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     numeric_ = klu_factor(col_ptr_.data(), row_idx_.data(), values_.data(), symbolic_, &common_);
     if (!numeric_) return false;
-    return klu_rcond(symbolic_, numeric_, &common_) && common_.rcond > kSingularRcond &&
+    return klu_rcond(symbolic_, numeric_, &common_) && common_.rcond > kSingularPivotRatio &&
            std::isfinite(common_.rcond);
   }
 

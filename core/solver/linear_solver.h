@@ -13,6 +13,11 @@
 
 namespace ftb::mbs {
 
+/// Every LinearSolver calls a matrix singular (factorize() false) when its smallest pivot is this
+/// much smaller than its largest (KLU: rcond = min/max |U_ii|). One threshold for all, so the
+/// redundancy check that a failed factorisation triggers does not depend on the solver chosen.
+inline constexpr double kSingularPivotRatio = 1e-13;
+
 /// The saddle-point structure of a Newton matrix [S B; C D]: S is n×n with diagonal blocks
 /// `blocks` (offset, size) — one per body — and the last m rows/columns are the constraints.
 struct KktStructure {
