@@ -16,7 +16,10 @@ PointToPointForce::PointToPointForce(std::string name, Body& body_i, const Vec3&
       c_(damping_Ns_m),
       L0_(rest_length_m < 0.0 ? (p_j0_W - p_i0_W).norm() : rest_length_m),
       actuator_(actuator) {
-  FTB_DEMAND((p_j0_W - p_i0_W).norm() > 0.0, "point-to-point force needs two distinct points");
+  // Between coincident points only a zero-length spring is defined: its force k L n = k d needs
+  // no direction (the host accepts coincident points with rest length 0, refuses them otherwise).
+  FTB_DEMAND((p_j0_W - p_i0_W).norm() > 0.0 || (L0_ == 0.0 && !actuator),
+             "point-to-point force between coincident points needs rest length 0 and no actuator");
   mi_index_ = body_i.addMarker(p_i0_W, Mat3::Identity());
   mj_index_ = body_j.addMarker(p_j0_W, Mat3::Identity());
   mi_.resize(body_i.dofCount());
@@ -36,8 +39,8 @@ void PointToPointForce::update(double /*t*/) {
   bj_->markerKinematics(mj_index_, mj_);
   const Vec3 d = mj_.p - mi_.p;
   L_ = d.norm();
-  // Coincident points have no line of action; keep the last direction (a zero-length spring
-  // is degenerate input the host refuses, this only guards a transient).
+  // Coincident points have no line of action; keep the last direction (only a zero-length
+  // spring, whose force k d needs none, can pass through L = 0).
   if (L_ > 0.0) n_ = d / L_;
   Ldot_ = n_.dot(mj_.v - mi_.v);
   F_ = k_ * (L_ - L0_) + c_ * Ldot_ - (actuator_ ? actuator_->value() : 0.0);
@@ -54,8 +57,9 @@ void PointToPointForce::addForces(VecRef f) const {
 void PointToPointForce::addTangent(double c_u, double c_z, MatRef S) const {
   // −∂f_i/∂p_i = K_p, −∂f_i/∂p_j = −K_p (and symmetrically for j), same for velocities.
   const Mat3 nn = n_ * n_.transpose();
-  const Mat3 Kp =
-      c_z * (k_ * nn + (L_ > 0.0 ? F_ / L_ : 0.0) * (Mat3::Identity() - nn)) + c_u * c_ * nn;
+  // F/L at L = 0: its limit k for a zero-length spring (stiffness k I, isotropic).
+  const double F_L = L_ > 0.0 ? F_ / L_ : (L0_ == 0.0 ? k_ : 0.0);
+  const Mat3 Kp = c_z * (k_ * nn + F_L * (Mat3::Identity() - nn)) + c_u * c_ * nn;
   const Body* b[2] = {bi_, bj_};
   const MarkerKinematics* m[2] = {&mi_, &mj_};
   // Kp Jp into preallocated storage: the triple product Jpᵀ Kp Jp would evaluate its

@@ -5,7 +5,9 @@
 // (F_act from a ScalarSource, positive pushing the points apart) acts on body i as +F n at p_i
 // and on body j as −F n at p_j. Tangent: the point stiffness k n nᵀ + (F/L)(I − n nᵀ), the
 // damping c n nᵀ and the actuator's declared sensitivity; the variation of the moment arms is
-// neglected (it is O(F) against the O(m/h²) inertia term of the Newton matrix).
+// neglected (it is O(F) against the O(m/h²) inertia term of the Newton matrix). The points may
+// coincide only for a zero-length spring (L₀ = 0, no actuator): its force F n = k d (plus damping)
+// needs no direction, and its stiffness at L = 0 is the limit k I.
 #pragma once
 
 #include "mechanism/force_element.h"

@@ -10,6 +10,7 @@ add_executable(ftb_kernel_tests
   motion_profile_test.cpp
   oscillator_test.cpp
   pendulum_test.cpp
+  point_to_point_force_test.cpp
   redundant_constraint_test.cpp
   slider_crank_test.cpp
   so3_test.cpp
