@@ -49,9 +49,9 @@ void kernelOnly(mbs::LinearSolver::Kind kind, const char* label) {
       // Accuracy over a second run of 0.05 s, sampled every step.
       test::SliderCrank sc2 = test::buildSliderCrank(data);
       mbs::DynamicSolver s2(*sc2.mech, settings);
-      s2.initialize(0.0);
+      if (!s2.initialize(0.0)) std::abort();
       for (int k = 0; k < 1000; ++k) {
-        s2.advance(kStep);
+        if (!s2.advance(kStep)) std::abort();
         const auto ex = test::sliderCrankExact(data, sc2.main_bearing->coordinate());
         err_a = std::max(err_a, std::abs(sc2.piston->acceleration()[0] - ex.piston_a));
         err_f = std::max(err_f, std::abs(sc2.big_end->reactionForce_W().norm() - ex.big_end_force));

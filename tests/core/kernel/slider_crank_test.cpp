@@ -24,7 +24,6 @@ Errors runSliderCrank(mbs::SolverSettings settings, double h, double end_time) {
   REQUIRE(solver.initialize(0.0));
   Errors e;
   auto sample = [&] {
-    mbs::MarkerKinematics pin;
     const double theta = sc.main_bearing->coordinate();
     const auto exact = test::sliderCrankExact(data, theta);
     const Vec3 p = sc.small_end->point_W();

@@ -17,6 +17,7 @@
 
 #include "mechanism/mechanism.h"
 #include "mechanism/point_to_point_force.h"
+#include "physical_pendulum.h"
 #include "solver/dynamic_solver.h"
 
 using namespace ftb;
@@ -85,6 +86,18 @@ TEST_CASE(
   REQUIRE(fine.initialize(0.0));
   for (int n = 0; n < 500; ++n)
     REQUIRE(fine.advance(kHugeStep / 500));
+  // The reference itself against the conservative pendulum's closed form θ̇²(θ): the bob (1 kg,
+  // 0.5 m from the pivot, I_O = 0.251 kg·m²) released at θ0 = 90° from the downward vertical. The
+  // trapezoidal rule's energy error at h = 1e-3 s is ~(θ̇h)²/12 ≈ 3e-6 of θ̇²_max; 1e-4 is that
+  // with margin, and 0.1 rad of angle moves θ̇² by ~10 % of θ̇²_max.
+  constexpr double kFineEnergyTolerance = 1e-4;
+  const test::PhysicalPendulum closed{1.0, 9.81, 0.5, 1e-3 + 0.25, 0.5 * M_PI};
+  const double theta_fine = 0.5 * M_PI + ref.pivot->coordinate();
+  const double max_rate2 = closed.rateSquared(0.0);
+  INFO("fine run: rate² " << ref.pivot->rate() * ref.pivot->rate() << ", closed form "
+                          << closed.rateSquared(theta_fine) << " (rad/s)²");
+  CHECK(std::abs(ref.pivot->rate() * ref.pivot->rate() - closed.rateSquared(theta_fine)) <=
+        kFineEnergyTolerance * max_rate2);
   INFO("angle after cuts " << b.pivot->coordinate() << " rad, fine run " << ref.pivot->coordinate()
                            << " rad");
   CHECK(std::abs(b.pivot->coordinate() - ref.pivot->coordinate()) <= kSubStepAccuracy);
