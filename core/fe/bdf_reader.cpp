@@ -45,6 +45,8 @@ bool allFinite(const Eigen::Vector3d& v) {
 constexpr const char* kSolidNodeNames[20] = {"G1",  "G2",  "G3",  "G4",  "G5",  "G6",  "G7",
                                              "G8",  "G9",  "G10", "G11", "G12", "G13", "G14",
                                              "G15", "G16", "G17", "G18", "G19", "G20"};
+/// Names of the stress recovery point fields of PBAR and PBEAM (C1 .. F2, 8 fields).
+constexpr const char* kStressPointNames[8] = {"C1", "C2", "D1", "D2", "E1", "E2", "F1", "F2"};
 
 // ------------------------------------------------------------------------------------------
 // CardReader: typed access to the fields of one card; every failure names file:line of the
@@ -181,12 +183,27 @@ class CardReader {
         fail(k, "",
              "unexpected data '" + bdfPrintable(text(k)) + "': " + card_.name + " has " +
                  std::to_string(last) + " fields",
-             "check the field alignment (8 columns per field in small-field format)");
+             kAlignmentHint);
+      }
+    }
+  }
+  /// Fields first..last are blank in the card's definition: data there is misplaced (usually
+  /// shifted columns), and reading on would silently drop it.
+  void blankFields(int first, int last, const std::string& hint = kAlignmentHint) const {
+    for (int k = first; k <= last; ++k) {
+      if (!blank(k)) {
+        fail(k, "",
+             "unexpected data '" + bdfPrintable(text(k)) + "': field " + std::to_string(k) +
+                 " of " + card_.name + " must be blank",
+             hint);
       }
     }
   }
 
  private:
+  static constexpr const char* kAlignmentHint =
+      "check the field alignment (8 columns per field in small-field format)";
+
   [[noreturn]] void wrongType(int k, const char* name, const BdfField& f,
                               const char* expected) const {
     const std::string found = "'" + bdfPrintable(text(k)) + "'";
@@ -472,9 +489,12 @@ class Reader {
   void readGrdset(CardReader& r) {
     if (grdset_card_ >= 0) r.failCard("only one GRDSET entry is allowed");
     grdset_card_ = r.cardIndex();
+    r.blankFields(1, 1);
     grdset_cp_ = r.systemOr(2, "CP");
-    grdset_cd_ = r.integerOr(6, "CD", 0);
+    r.blankFields(3, 5);
+    grdset_cd_ = r.systemOr(6, "CD");
     grdset_ps_ = r.componentsOr(7, "PS", 0);
+    r.integerOr(8, "SEID", 0);
     r.endsAt(8);
   }
 
@@ -639,7 +659,9 @@ class Reader {
   void readBeamDefaults(CardReader& r, BeamDefaults& d) {
     if (d.card >= 0) r.failCard("only one " + r.name() + " entry is allowed");
     d.card = r.cardIndex();
+    r.blankFields(1, 1);
     d.pid = r.idOr(2, "PID", 0);
+    r.blankFields(3, 4);
     d.orientation = readOrientation(r, 5);
     d.orientation.basic = readOfft(r, false);
     r.endsAt(8);
@@ -750,9 +772,9 @@ class Reader {
     p.I2 = r.nonNegative(5, "I2");
     p.J = r.nonNegative(6, "J");
     p.nsm = r.realOr(7, "NSM", 0.0);
-    static const char* kStressNames[8] = {"C1", "C2", "D1", "D2", "E1", "E2", "F1", "F2"};
+    r.blankFields(8, 8);
     for (int k = 9; k <= 16; ++k)
-      r.realOr(k, kStressNames[k - 9], 0.0);
+      r.realOr(k, kStressPointNames[k - 9], 0.0);
     // Blank K1/K2 mean no shear flexibility in Nastran, which is FTB's K = 0.
     p.K1 = r.nonNegative(17, "K1");
     p.K2 = r.nonNegative(18, "K2");
@@ -793,14 +815,7 @@ class Reader {
                  "; give other sections as PBAR/PBEAM constants");
     }
     const int n = beamShapeDimensionCount(*shape);
-    if (r.blank(9)) {
-      for (int k = 5; k <= 8; ++k) {
-        if (!r.blank(k)) {
-          r.fail(k, "", "unexpected data on the first line",
-                 "the dimensions DIM1, DIM2, ... start on the continuation line (field 9)");
-        }
-      }
-    }
+    r.blankFields(5, 8, "the dimensions DIM1, DIM2, ... start on the continuation line (field 9)");
     double dim[6];
     readDimensions(r, 9, n, dim, pbeaml ? "(A)" : "");
     if (const std::string problem = beamShapeProblem(*shape, dim); !problem.empty()) {
@@ -816,7 +831,8 @@ class Reader {
     p.K1 = s.K1;
     p.K2 = s.K2;
     p.nsm = r.realOr(9 + n, pbeaml ? "NSM(A)" : "NSM", 0.0);
-    if (!(std::isfinite(p.A) && std::isfinite(p.I1) && std::isfinite(p.I2) && std::isfinite(p.J))) {
+    if (!(std::isfinite(p.A) && std::isfinite(p.I1) && std::isfinite(p.I2) && std::isfinite(p.J) &&
+          std::isfinite(p.K1) && std::isfinite(p.K2))) {
       r.fail(9, "DIM1", "the section constants overflow for these dimensions");
     }
     int last = 9 + n;
@@ -863,8 +879,15 @@ class Reader {
     // Line 2 holds the stress recovery points at end A unless it starts a station (SO is a
     // word); stations are SO, X/XB, A, I1, I2, I12, J, NSM (+ a stress point line for YES);
     // then K1, K2, S1, S2, NSI(A), NSI(B), CW(A), CW(B) and M1(A) .. N2(B) follow.
+    const auto stress_points = [&](int first) {
+      for (int i = 0; i < 8; ++i)
+        r.realOr(first + i, kStressPointNames[i], 0.0);
+    };
     int k = 9;
-    if (r.value(9).type != BdfFieldType::kCharacter) k = 17;
+    if (r.value(9).type != BdfFieldType::kCharacter) {
+      stress_points(9);
+      k = 17;
+    }
     bool tapered = false;
     double last_x = 0.0;
     while (r.value(k).type == BdfFieldType::kCharacter) {
@@ -883,6 +906,7 @@ class Reader {
         const double v = r.realOr(k + 2 + i, kNames[i], a_end[i]);
         tapered = tapered || v != a_end[i];
       }
+      if (so == "YES") stress_points(k + 8);
       k += so == "YES" ? 16 : 8;
     }
     if (tapered) warnTapered(r);
@@ -990,6 +1014,7 @@ class Reader {
     if (cid < -1) r.fail(3, "CID", "expected -1, 0 or a coordinate system id");
     m.mass = r.nonNegative(4, "M");
     const Eigen::Vector3d x{r.realOr(5, "X1", 0.0), r.realOr(6, "X2", 0.0), r.realOr(7, "X3", 0.0)};
+    r.blankFields(8, 8);
     const double i11 = r.nonNegative(9, "I11");
     const double i21 = r.realOr(10, "I21", 0.0);
     const double i22 = r.nonNegative(11, "I22");
@@ -1065,6 +1090,7 @@ class Reader {
     r.setId(eid);
     Rbe3 rbe;
     rbe.id = eid;
+    r.blankFields(2, 2);
     rbe.ref_node = r.id(3, "REFGRID");
     rbe.ref_components = r.components(4, "REFC");
     NodeRefs refs{r.cardIndex(), {{rbe.ref_node, 3, "REFGRID"}}};
@@ -1522,13 +1548,22 @@ class Reader {
 
   void applyWtmass() {
     if (wtmass_card_ < 0 || wtmass_ == 1.0) return;
+    const auto scaled = [&](double& value, const std::string& what) {
+      value *= wtmass_;
+      if (!std::isfinite(value)) {
+        const CardReader r(deck_, wtmass_card_, reopen_fields_);
+        r.fail(2, "V1", "this WTMASS makes the mass of " + what + " overflow");
+      }
+    };
     for (auto& [mid, m] : model_.materials)
-      m.rho *= wtmass_;
+      scaled(m.rho, "MAT1 " + str(mid));
     for (auto& [pid, p] : model_.properties)
-      p.nsm *= wtmass_;
+      scaled(p.nsm, p.card + " " + str(pid));
     for (auto& m : model_.masses) {
-      m.mass *= wtmass_;
-      m.inertia *= wtmass_;
+      const std::string what = "CONM2 " + str(m.id);
+      scaled(m.mass, what);
+      for (Eigen::Index i = 0; i < m.inertia.size(); ++i)
+        scaled(m.inertia.data()[i], what);
     }
     warn(cardLocation(wtmass_card_).str() + ": PARAM WTMASS " + std::to_string(wtmass_) +
          " applied to densities, non-structural masses and CONM2 masses");

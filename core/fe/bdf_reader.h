@@ -16,7 +16,9 @@
 // and CQUAD4/8 when their PID is not a shell property. Structural input FTB cannot represent is
 // an error, never silently dropped: shells (CQUAD4 with PSHELL, ...), springs, dampers, CONM1,
 // rigid elements other than RBE2/RBE3, MPC, non-rectangular coordinate systems that are
-// referenced, materials other than MAT1, beam offsets, pin flags, RBE3 UM.
+// referenced, materials other than MAT1, beam offsets, pin flags, RBE3 UM. Data in a field the
+// card defines as blank (PBAR/CONM2 field 8, RBE3 field 2, PBARL fields 5-8, ...) or after its
+// last field is an error too: it is almost always a column shifted by a misaligned edit.
 //
 // After reading, the model is checked: every referenced node, property, material and
 // coordinate system exists and has the right kind; ids are unique per kind (elements share one

@@ -909,6 +909,26 @@ TEST_CASE("Each kind of bad input is refused with file, line, card, field and id
       {{{8, "INCLUDE"}}, "rod.bdf:8: INCLUDE: no file name given"},
       {{{5, "CTETRA,501,1,1,2,3"}},
        "rod.bdf:5: CTETRA 501 field 6 (G4): an integer is required here"},
+      // Fields that are blank by the card's definition: data there is shifted, not ignored.
+      {{{8, "PBAR,7,1,1.,1.,1.,1.,,9."}},
+       "rod.bdf:8: PBAR 7 field 8: unexpected data '9.': field 8 of PBAR must be blank"},
+      {{{8, "CONM2,702,1,,1.,,,,5."}},
+       "rod.bdf:8: CONM2 702 field 8: unexpected data '5.': field 8 of CONM2 must be blank"},
+      {{{8, "RBE3,701,1,1,123,1.,123,2,3"}},
+       "rod.bdf:8: RBE3 701 field 2: unexpected data '1': field 2 of RBE3 must be blank"},
+      {{{8, "PBARL,7,1,,ROD,2."}, {9, ",1."}},
+       "rod.bdf:8: PBARL 7 field 5: unexpected data '2.': field 5 of PBARL must be blank"},
+      {{{8, "BAROR,,1,5,,1.,0.,0."}},
+       "rod.bdf:8: BAROR field 3: unexpected data '5': field 3 of BAROR must be blank"},
+      {{{8, "GRDSET,,,,,,-1"}},
+       "rod.bdf:8: GRDSET field 6 (CD): expected a coordinate system id >= 0, found -1"},
+      // PBEAM's stress recovery points are read as numbers even though FTB does not use them.
+      {{{8, "PBEAM,7,1,1.,1.,1.,,1."}, {9, ",.1,1.2.3"}},
+       "rod.bdf:9: PBEAM 7 field 10 (C2): '1.2.3' is not a valid number"},
+      {{{8, "PBEAM,7,1,1.,1.,1.,,1."}, {9, ",YES,1.,1.,1.,1.,,1."}, {10, ",.1,.2,x"}},
+       "rod.bdf:10: PBEAM 7 field 19 (D1): expected a real number, found 'x'"},
+      {{{7, "MAT1,1,2.1+5,,.3,1.+300"}, {8, "PARAM,WTMASS,1.+10"}},
+       "rod.bdf:8: PARAM field 2 (V1): this WTMASS makes the mass of MAT1 1 overflow"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> lines = base;
