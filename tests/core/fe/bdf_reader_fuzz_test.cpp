@@ -2,6 +2,7 @@
 // throws ftb::InputError — never another exception, never a crash or a hang. (A libFuzzer
 // target for open-ended fuzzing is bdf_reader_fuzzer.cpp, built with -DFTB_BUILD_FUZZERS=ON.)
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -38,6 +39,29 @@ struct Outcome {
   int refused = 0;
 };
 
+/// True when every number the reader stored is finite (overflow must be refused, not stored).
+bool allFinite(const ftb::fe::FeModel& m) {
+  bool ok = true;
+  for (const auto& [id, n] : m.nodes)
+    ok = ok && n.x_basic.allFinite() && n.cd_axes.allFinite();
+  for (const auto& [id, c] : m.coordinate_systems)
+    ok = ok && c.origin_basic.allFinite() && c.axes_basic.allFinite();
+  for (const auto& [id, e] : m.elements)
+    ok = ok && e.orientation_basic.allFinite();
+  for (const auto& [id, mat] : m.materials)
+    ok = ok && std::isfinite(mat.E) && std::isfinite(mat.G) && std::isfinite(mat.nu) &&
+         std::isfinite(mat.rho);
+  for (const auto& [id, p] : m.properties) {
+    for (double v : {p.A, p.I1, p.I2, p.I12, p.J, p.K1, p.K2, p.nsm})
+      ok = ok && std::isfinite(v);
+  }
+  for (const auto& c : m.masses)
+    ok = ok && std::isfinite(c.mass) && c.offset_basic.allFinite() && c.inertia.allFinite();
+  for (const auto& s : m.spcs)
+    ok = ok && std::isfinite(s.value);
+  return ok;
+}
+
 /// Read `text`; any exception other than InputError escapes and fails the test.
 void tryRead(const std::string& text, Outcome& outcome) {
   ftb::fe::BdfReadOptions options;
@@ -50,9 +74,15 @@ void tryRead(const std::string& text, Outcome& outcome) {
         REQUIRE(model.nodes.count(n) == 1);
       REQUIRE(model.properties.count(e.pid) == 1);
     }
+    REQUIRE(allFinite(model));
     ++outcome.read;
   } catch (const ftb::InputError& e) {
-    REQUIRE(std::string(e.what()).size() > 0);
+    // A refusal names a line of the input (the fuzz folder is empty, so no INCLUDE resolves
+    // and every error is in the fuzzed text itself) and says what is wrong.
+    INFO(e.what());
+    REQUIRE(e.where().file == fuzzName());
+    REQUIRE(e.where().line >= 1);
+    REQUIRE_FALSE(e.message().empty());
     ++outcome.refused;
   }
 }
