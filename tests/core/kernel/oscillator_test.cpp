@@ -377,4 +377,9 @@ TEST_CASE(
                         << solver.failure().message);
   CHECK(ok);
   CHECK(solver.statistics().step_cuts == 0);
+  // At rest: at ωh = 3 this scheme's amplitude shrinks by ρ = 0.871 per step (root of its
+  // characteristic polynomial), 1e-24 after 400 steps: only the spring force's round-off is left
+  // (see kRoundoffGrowth).
+  CHECK(std::abs(o.mass->position().x()) <= roundoffTolerance(omega_h) * kX0);
+  CHECK(std::abs(o.mass->velocity()[0]) <= roundoffTolerance(omega_h) * kOmega * kX0);
 }
