@@ -9,9 +9,17 @@ constexpr double kTimeSlack = 1e-9;
 }  // namespace
 
 PhaseSequencer::PhaseSequencer(const Scenario& scenario, SignalBoard& board)
-    : scenario_(scenario), board_(board), step_size_(scenario.solver.step_size) {}
+    : scenario_(scenario), board_(board), step_size_(scenario.solver.step_size) {
+  // Resolved once: update() runs after every step, and a plugin output's slot is found by name.
+  for (const Phase& p : scenario.phases) {
+    const bool by_signal =
+        p.start.type == PhaseStartType::SignalAbove || p.start.type == PhaseStartType::SignalBelow;
+    start_slot_.push_back(by_signal ? board.slot(p.start.signal) : -1);
+  }
+}
 
-bool PhaseSequencer::startHolds(const Phase& phase, double t) const {
+bool PhaseSequencer::startHolds(size_t k, double t) const {
+  const Phase& phase = scenario_.phases[k];
   const double slack = kTimeSlack * step_size_;
   switch (phase.start.type) {
     case PhaseStartType::Time:
@@ -19,26 +27,23 @@ bool PhaseSequencer::startHolds(const Phase& phase, double t) const {
     case PhaseStartType::After:
       return t >= last_start_ + phase.start.value - slack;
     case PhaseStartType::SignalAbove:
-      return board_.value(board_.slot(phase.start.signal)) > phase.start.value;
+      return board_.value(start_slot_[k]) > phase.start.value;
     case PhaseStartType::SignalBelow:
-      return board_.value(board_.slot(phase.start.signal)) < phase.start.value;
+      return board_.value(start_slot_[k]) < phase.start.value;
   }
   return false;
 }
 
-std::vector<std::string> PhaseSequencer::update(double t) {
-  std::vector<std::string> entered;
-  while (next_ < scenario_.phases.size() && startHolds(scenario_.phases[next_], t)) {
+void PhaseSequencer::update(double t) {
+  while (next_ < scenario_.phases.size() && startHolds(next_, t)) {
     const Phase& p = scenario_.phases[next_];
     for (const SignalAssignment& a : p.set)
       board_.setUser(a.signal.index, a.value);
     if (p.step_size) step_size_ = *p.step_size;
     last_start_ = t;
     history_.push_back({p.name.text, t});
-    entered.push_back(p.name.text);
     ++next_;
   }
-  return entered;
 }
 
 double PhaseSequencer::nextStartTime() const {
@@ -47,10 +52,6 @@ double PhaseSequencer::nextStartTime() const {
   if (s.type == PhaseStartType::Time) return s.value;
   if (s.type == PhaseStartType::After) return last_start_ + s.value;
   return std::numeric_limits<double>::infinity();
-}
-
-std::string PhaseSequencer::current() const {
-  return history_.empty() ? std::string() : history_.back().name;
 }
 
 }  // namespace ftb::host

@@ -20,14 +20,12 @@ class PhaseSequencer {
  public:
   PhaseSequencer(const Scenario& scenario, SignalBoard& board);
 
-  /// Activate every phase whose start holds at time t. Returns the names of phases entered.
-  std::vector<std::string> update(double t);
+  /// Activate every phase whose start holds at time t (called after every converged step).
+  void update(double t);
   /// Step size in force [s].
   double stepSize() const { return step_size_; }
   /// Start time of the next phase if it is time-triggered (or +inf).
   double nextStartTime() const;
-  /// Name of the active phase ("" before the first).
-  std::string current() const;
 
   struct Entry {
     std::string name;
@@ -36,9 +34,10 @@ class PhaseSequencer {
   const std::vector<Entry>& history() const { return history_; }
 
  private:
-  bool startHolds(const Phase& phase, double t) const;
+  bool startHolds(size_t k, double t) const;
   const Scenario& scenario_;
   SignalBoard& board_;
+  std::vector<int> start_slot_;  ///< per phase: the board slot of a signal start, else -1
   size_t next_ = 0;
   double step_size_;
   double last_start_ = 0.0;
