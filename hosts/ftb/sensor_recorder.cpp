@@ -32,11 +32,6 @@ SensorRecorder::SensorRecorder(const Scenario& scenario, BenchModel& model,
                                const std::vector<PluginBinding>& bindings)
     : model_(&model) {
   header_.push_back("time[s]");
-  int max_dofs = 0;
-  for (const auto& b : model.mechanism().bodies())
-    max_dofs = std::max(max_dofs, b->dofCount());
-  mk_.resize(max_dofs);
-  mk2_.resize(max_dofs);
   for (const Sensor& s : scenario.sensors) {
     Probe p;
     p.sensor = &s;
@@ -56,11 +51,13 @@ SensorRecorder::SensorRecorder(const Scenario& scenario, BenchModel& model,
         p.body2 = &model.body(s.parts[1]);
         p.marker = p.body->addMarker(v3(s.points_W[0]), ftb::Mat3::Identity());
         p.marker2 = p.body2->addMarker(v3(s.points_W[1]), ftb::Mat3::Identity());
+        p.mk2.resize(p.body2->dofCount());
         break;
       case SensorType::KineticEnergy:
         p.body = &model.body(s.part);
         break;
     }
+    if (p.marker >= 0) p.mk.resize(p.body->dofCount());
     std::string unit = s.unit;
     if (s.type == SensorType::Signal && s.signal.source == SignalSource::PluginOutput)
       unit = signalUnit(s.signal, bindings);
@@ -97,15 +94,14 @@ double SensorRecorder::value(size_t k) const {
     case SensorType::Signal:
       return model_->board().value(p.slot);
     case SensorType::Point: {
-      mk_.resize(p.body->dofCount());
-      p.body->markerKinematics(p.marker, mk_);
+      p.body->markerKinematics(p.marker, p.mk);
       switch (s.quantity) {
         case SensorQuantity::Position:
-          return component(mk_.p - (s.origin_W ? v3(*s.origin_W) : ftb::Vec3::Zero()));
+          return component(p.mk.p - (s.origin_W ? v3(*s.origin_W) : ftb::Vec3::Zero()));
         case SensorQuantity::Velocity:
-          return component(mk_.v);
+          return component(p.mk.v);
         case SensorQuantity::Acceleration:
-          return component(mk_.a);
+          return component(p.mk.a);
         default:
           break;
       }
@@ -128,14 +124,12 @@ double SensorRecorder::value(size_t k) const {
       }
       break;
     case SensorType::Distance: {
-      mk_.resize(p.body->dofCount());
-      mk2_.resize(p.body2->dofCount());
-      p.body->markerKinematics(p.marker, mk_);
-      p.body2->markerKinematics(p.marker2, mk2_);
-      const ftb::Vec3 d = mk2_.p - mk_.p;
+      p.body->markerKinematics(p.marker, p.mk);
+      p.body2->markerKinematics(p.marker2, p.mk2);
+      const ftb::Vec3 d = p.mk2.p - p.mk.p;
       const double L = d.norm();
       if (s.quantity == SensorQuantity::Position) return L;
-      return L > 0.0 ? d.dot(mk2_.v - mk_.v) / L : 0.0;
+      return L > 0.0 ? d.dot(p.mk2.v - p.mk.v) / L : 0.0;
     }
     case SensorType::KineticEnergy:
       return p.body->kineticEnergy();

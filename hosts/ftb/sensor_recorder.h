@@ -46,11 +46,12 @@ class SensorRecorder {
     int marker = -1, marker2 = -1;
     mbs::Joint* joint = nullptr;
     int slot = -1;
+    /// Scratch for the markers, sized once to their bodies: a sample allocates nothing.
+    mutable mbs::MarkerKinematics mk, mk2;
   };
   const BenchModel* model_;
   std::vector<Probe> probes_;
   std::vector<std::string> header_;
-  mutable mbs::MarkerKinematics mk_, mk2_;
   std::FILE* file_ = nullptr;
   std::string buffer_;
   long rows_ = 0;
