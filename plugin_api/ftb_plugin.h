@@ -47,7 +47,9 @@
  * Rules that keep the boundary safe
  * ---------------------------------------------------------------------------------------------
  *  - Nothing unwinds across the ABI: a plugin written in C++ catches every exception inside its
- *    functions and returns FTB_STATUS_ERROR (after calling host->set_error).
+ *    functions and returns FTB_STATUS_ERROR (after calling host->set_error). An exception that
+ *    escapes anyway, like a crash inside a plugin function, ends ftb with exit code 1 and a
+ *    line naming the plugin instance and the function.
  *  - Strings are NUL-terminated UTF-8. Strings and arrays passed in by the host are valid only
  *    for the duration of the call, unless stated otherwise; copy what you keep.
  *  - Descriptors (ftb_plugin_t, the schema arrays and their strings) belong to the library and
@@ -189,7 +191,8 @@ struct ftb_host {
   void (*log)(const ftb_host_t* host, ftb_log_level_t level, const char* message);
 
   /* Describe the error that the current call is about to return (FTB_STATUS_ERROR or
-   * FTB_STATUS_INVALID_PARAMETER). The host copies the message; the last one set wins. */
+   * FTB_STATUS_INVALID_PARAMETER). The host copies the message; the last one set wins. Keep it
+   * to a line or two: ftb cuts messages (here and in log) longer than 2000 bytes. */
   void (*set_error)(const ftb_host_t* host, const char* message);
 
   /* Query a host extension by versioned id ("ftb.something/1"). Returns the extension's table or
@@ -223,9 +226,9 @@ typedef struct ftb_context {
  * faster when the host knows how). Arrays have output_count elements, zeroed by the host before
  * each call; a plugin without FTB_PLUGIN_PROVIDES_PARTIALS leaves them untouched. */
 typedef struct ftb_partials {
-  uint32_t struct_size;      /* sizeof(ftb_partials_t) as the host knows it */
-  double* d_dcrank_angle;    /* d output_i / d crank angle [output unit / rad] */
-  double* d_dcrank_speed;    /* d output_i / d crank speed [output unit / (rad/s)] */
+  uint32_t struct_size;   /* sizeof(ftb_partials_t) as the host knows it */
+  double* d_dcrank_angle; /* d output_i / d crank angle [output unit / rad] */
+  double* d_dcrank_speed; /* d output_i / d crank speed [output unit / (rad/s)] */
 } ftb_partials_t;
 
 /* ============================================================================================
@@ -258,9 +261,10 @@ struct ftb_plugin {
 
   /* Make an instance. `params` holds param_count values in declaration order, every one present
    * (defaults filled in), type-checked and range-checked against the schema (NULL when
-   * param_count is 0); strings and lists are valid only during the call. `host` stays valid until destroy(). On success store the
-   * instance in *out and return FTB_STATUS_OK. On failure call host->set_error and return
-   * FTB_STATUS_INVALID_PARAMETER or FTB_STATUS_ERROR; *out is ignored. */
+   * param_count is 0); strings and lists are valid only during the call. `host` stays valid
+   * until destroy(). On success store the instance in *out and return FTB_STATUS_OK. On
+   * failure call host->set_error and return FTB_STATUS_INVALID_PARAMETER or FTB_STATUS_ERROR;
+   * *out is ignored. */
   ftb_status_t (*create)(const ftb_plugin_t* plugin, const ftb_host_t* host,
                          const ftb_value_t* params, ftb_instance_t** out);
 

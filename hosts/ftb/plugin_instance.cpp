@@ -1,8 +1,10 @@
 #include "plugin_instance.h"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <utility>
 
@@ -20,6 +22,100 @@ struct PluginHostState {
 };
 
 namespace {
+
+// A plugin's message is cut to this many bytes: a runaway one (a whole file, a buffer without
+// its NUL) must not flood the terminal, summary.json and report.html. strnlen never reads
+// further than this either.
+constexpr size_t kMaxMessageBytes = 2000;
+
+void copyMessage(std::string& to, const char* message) {
+  if (!message) {
+    to.clear();
+    return;
+  }
+  size_t n = strnlen(message, kMaxMessageBytes + 1);
+  if (n <= kMaxMessageBytes) {
+    to.assign(message, n);
+    return;
+  }
+  n = kMaxMessageBytes;
+  while (n > 0 && (static_cast<unsigned char>(message[n]) & 0xC0) == 0x80)
+    --n;  // do not cut a UTF-8 sequence
+  to.assign(message, n);
+  to += " ... (message cut at " + std::to_string(kMaxMessageBytes) + " bytes)";
+}
+
+// Crash guard. While a plugin function runs, the instance's label and the call's name are in
+// two thread-locals (a fault is delivered to the faulting thread); should the plugin fault or
+// abort — an exception escaping a plugin function ends in std::terminate, as the calls are
+// noexcept — the handler names the plugin and exits 1 instead of the host dying with a bare
+// "Segmentation fault". Outside plugin calls it hands the signal to the previous handler.
+thread_local const char* t_plugin = nullptr;
+thread_local const char* t_call = nullptr;
+constexpr int kCrashSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+struct sigaction g_previous[NSIG];
+
+void writeAll(const char* s) {
+  for (size_t n = std::strlen(s); n > 0;) {
+    const ssize_t w = ::write(STDERR_FILENO, s, n);
+    if (w <= 0) return;
+    s += w;
+    n -= static_cast<size_t>(w);
+  }
+}
+
+extern "C" void onPluginCrash(int sig) {
+  if (!t_plugin) {
+    sigaction(sig, &g_previous[sig], nullptr);
+    raise(sig);  // blocked until this handler returns, then taken by the previous action
+    return;
+  }
+  const char* name = sig == SIGSEGV  ? "SIGSEGV"
+                     : sig == SIGBUS ? "SIGBUS"
+                     : sig == SIGFPE ? "SIGFPE"
+                     : sig == SIGILL ? "SIGILL"
+                                     : "SIGABRT";
+  writeAll("\nftb: error: ");
+  writeAll(t_plugin);
+  writeAll(" crashed in ");
+  writeAll(t_call);
+  writeAll("() (");
+  writeAll(name);
+  writeAll("); the run is lost: fix the plugin or remove it from the scenario\n");
+  _exit(1);
+}
+
+// (Re)installed at every instance creation: a test framework may have restored its own
+// handlers in between.
+void installCrashGuard() {
+  for (const int sig : kCrashSignals) {
+    struct sigaction current {};
+    if (sigaction(sig, nullptr, &current) != 0 || current.sa_handler == onPluginCrash) continue;
+    struct sigaction guard {};
+    guard.sa_handler = onPluginCrash;
+    sigemptyset(&guard.sa_mask);
+    if (sigaction(sig, &guard, nullptr) == 0) g_previous[sig] = current;
+  }
+}
+
+// Marks a plugin call in progress for the crash guard, for the lifetime of the object.
+class PluginCall {
+ public:
+  PluginCall(const std::string& label, const char* call) noexcept
+      : plugin_(t_plugin), call_(t_call) {
+    t_plugin = label.c_str();
+    t_call = call;
+  }
+  ~PluginCall() {
+    t_plugin = plugin_;
+    t_call = call_;
+  }
+  PluginCall(const PluginCall&) = delete;
+  PluginCall& operator=(const PluginCall&) = delete;
+
+ private:
+  const char *plugin_, *call_;
+};
 
 PluginHostState* stateOf(const ftb_host_t* host) {
   return host ? static_cast<PluginHostState*>(host->host_data) : nullptr;
@@ -47,14 +143,16 @@ void hostLog(const ftb_host_t* host, ftb_log_level_t level, const char* message)
       default:
         break;  // an unknown level (a newer plugin): a warning is the safe guess
     }
-    spdlog::log(l, "{}: {}", s->label, message ? message : "(NULL message)");
+    std::string text;
+    copyMessage(text, message ? message : "(NULL message)");
+    spdlog::log(l, "{}: {}", s->label, text);
   } catch (...) {
   }
 }
 
 void hostSetError(const ftb_host_t* host, const char* message) noexcept {
   try {
-    if (PluginHostState* s = stateOf(host)) s->error = message ? message : "";
+    if (PluginHostState* s = stateOf(host)) copyMessage(s->error, message);
   } catch (...) {
   }
 }
@@ -95,8 +193,14 @@ PluginInstance::PluginInstance(const Plugin& plugin, std::string name, const Par
   t.set_error = hostSetError;
   t.get_extension = hostGetExtension;
 
+  installCrashGuard();
   ftb_instance_t* instance = nullptr;
-  const ftb_status_t code = d->create(d, &t, params.data(), &instance);
+  // noexcept: an exception escaping a C++ plugin's create() ends in the crash guard, it never
+  // unwinds into the host.
+  const ftb_status_t code = [&]() noexcept {
+    const PluginCall call(host_->label, "create");
+    return d->create(d, &t, params.data(), &instance);
+  }();
   if (code == FTB_STATUS_OK) {
     instance_ = instance;
     created_ = true;
@@ -113,7 +217,10 @@ PluginInstance::~PluginInstance() {
 }
 
 void PluginInstance::destroy() noexcept {
-  if (created_) plugin_.descriptor->destroy(instance_);
+  if (created_) {
+    const PluginCall call(host_->label, "destroy");
+    plugin_.descriptor->destroy(instance_);
+  }
   created_ = false;
   instance_ = nullptr;
 }
@@ -173,7 +280,11 @@ PluginStatus PluginInstance::evaluate(const ftb_context_t& ctx, double* outputs,
       partials->d_dcrank_angle[k] = partials->d_dcrank_speed[k] = 0.0;
     if (providesPartials()) passed = partials;
   }
-  const ftb_status_t code = d->evaluate(instance_, &ctx, outputs, passed);
+  ftb_status_t code;
+  {
+    const PluginCall call(host_->label, "evaluate");
+    code = d->evaluate(instance_, &ctx, outputs, passed);
+  }
   if (code != FTB_STATUS_OK) return failed(code, "evaluate");
   for (uint32_t k = 0; k < d->output_count; ++k) {
     // A NaN would otherwise poison the Newton iteration far from its cause.
@@ -205,7 +316,11 @@ PluginStatus PluginInstance::commit(const ftb_context_t& ctx) noexcept {
   FTB_DEMAND(ctx.input_count == d->input_count, "context input_count differs from the plugin's");
   if (!d->commit) return {};
   host_->error.clear();
-  const ftb_status_t code = d->commit(instance_, &ctx);
+  ftb_status_t code;
+  {
+    const PluginCall call(host_->label, "commit");
+    code = d->commit(instance_, &ctx);
+  }
   if (code != FTB_STATUS_OK) return failed(code, "commit");
   return {};
 }

@@ -14,7 +14,11 @@
 //   - a failing evaluate/commit is reported by status; the caller ends the run (exit 1);
 //   - a plugin that fails without calling set_error gets a message saying so; an evaluate()
 //     that returns OK with a NaN or infinite output (or partial) is turned into a failure
-//     naming the output.
+//     naming the output; a message (set_error, log) longer than 2000 bytes is cut there;
+//   - a plugin that crashes inside one of its functions (SIGSEGV, SIGBUS, SIGFPE, SIGILL,
+//     abort(), or a C++ exception escaping it, which ends in std::terminate) ends the process
+//     with exit code 1 and one line "ftb: error: plugin <id> (<instance>) crashed in <call>()";
+//     a crash outside plugin code keeps the action it had before.
 // Hot path: evaluate() and commit() allocate nothing unless they fail.
 #pragma once
 

@@ -3,9 +3,13 @@
 #include "plugin_instance.h"
 
 #include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <vector>
 
 #include "plugin_test_support.h"
@@ -33,6 +37,45 @@ ParamValues params(const Plugin& p, const std::vector<std::pair<std::string, std
 }
 
 const SourceLocation kWhere{"bench.yaml", 30, 3};
+
+// How a child process ended and what it wrote to stderr.
+struct ChildEnd {
+  bool exited = false;  // by exit(), not killed by a signal
+  int code = -1;        // the exit code, or the signal that killed it
+  std::string err;
+};
+
+// Runs f in a forked child (a crash must not take the test executable down).
+template <class F>
+ChildEnd inChild(F&& f) {
+  int fds[2];
+  REQUIRE(pipe(fds) == 0);
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    close(fds[0]);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[1]);
+    try {
+      f();
+    } catch (...) {
+      _exit(3);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  ChildEnd end;
+  char buf[512];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+    end.err.append(buf, static_cast<size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  end.exited = WIFEXITED(status);
+  end.code = end.exited ? WEXITSTATUS(status) : WIFSIGNALED(status) ? WTERMSIG(status) : -1;
+  return end;
+}
 
 }  // namespace
 
@@ -212,4 +255,60 @@ TEST_CASE("a moved instance keeps working: its host table does not move", "[plug
   CHECK(all[5].label() == "plugin test.evaluate_fails (f5)");
   PluginInstance moved = std::move(all[5]);
   CHECK(moved.evaluate(context(0, 0, 0, in), out).message == "x = 3 exceeds 1");
+}
+
+TEST_CASE("a huge plugin message is cut at 2000 bytes on a UTF-8 boundary and says so",
+          "[plugins][instance]") {
+  const Plugin p = failing("test.huge_message");
+  PluginInstance h(p, "h", params(p, {}), kWhere);
+  std::vector<double> in{0.0};
+  double out[1];
+  const PluginStatus s = h.evaluate(context(0, 0, 0, in), out);
+  CHECK(s.code == FTB_STATUS_ERROR);
+  const std::string m(s.message);
+  const std::string suffix = " ... (message cut at 2000 bytes)";
+  // 'x' and 999 two-byte characters: byte 2000 is the middle of the 1000th, which is dropped.
+  REQUIRE(m.size() == 1999 + suffix.size());
+  CHECK(m.compare(0, 3, "x\xc3\xa9") == 0);
+  CHECK(m.compare(1997, 2, "\xc3\xa9") == 0);
+  CHECK(m.substr(1999) == suffix);
+}
+
+TEST_CASE("a plugin crashing in create ends the host with exit code 1 and a line naming it",
+          "[plugins][instance]") {
+  const Plugin p = failing("test.create_crash");
+  const ChildEnd end = inChild([&] { PluginInstance(p, "boom", params(p, {}), kWhere); });
+  CHECK(end.exited);
+  CHECK(end.code == 1);
+  CHECK(end.err ==
+        "\nftb: error: plugin test.create_crash (boom) crashed in create() (SIGSEGV); the run is "
+        "lost: fix the plugin or remove it from the scenario\n");
+}
+
+TEST_CASE("a plugin aborting in evaluate ends the host with exit code 1 and a line naming it",
+          "[plugins][instance]") {
+  const Plugin p = failing("test.evaluate_abort");
+  PluginInstance a(p, "stop", params(p, {}), kWhere);
+  std::vector<double> in{0.5};
+  double out[1];
+  REQUIRE(a.evaluate(context(0, 0, 0, in), out).ok());
+  in[0] = 2.0;
+  const ChildEnd end = inChild([&] { (void)a.evaluate(context(0, 0, 0, in), out); });
+  CHECK(end.exited);
+  CHECK(end.code == 1);
+  CHECK_THAT(end.err,
+             Contains("plugin test.evaluate_abort (stop) crashed in evaluate() (SIGABRT)"));
+}
+
+TEST_CASE("a crash outside plugin code keeps the action it had before the guard",
+          "[plugins][instance]") {
+  const Plugin p = failing("test.evaluate_fails");
+  const ChildEnd end = inChild([&] {
+    std::signal(SIGSEGV, SIG_DFL);
+    PluginInstance f(p, "f", params(p, {}), kWhere);  // installs the guard
+    std::raise(SIGSEGV);
+  });
+  CHECK_FALSE(end.exited);
+  CHECK(end.code == SIGSEGV);
+  CHECK(end.err.empty());
 }

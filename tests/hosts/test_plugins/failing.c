@@ -3,10 +3,15 @@
  *   test.create_error     create() fails for a reason that is not the scenario's: ERROR
  *   test.silent           evaluate() fails without set_error; commit() returns an unknown code
  *   test.evaluate_fails   evaluate() fails when input x > 1; commit() fails when t > 1
- *   test.nan              evaluate() returns OK with a NaN output (x > 0) or partial (x < 0) */
+ *   test.nan              evaluate() returns OK with a NaN output (x > 0) or partial (x < 0)
+ *   test.huge_message     evaluate() fails with a 1 MB message: 'x', then "é" repeated
+ *   test.create_crash     create() writes through a NULL pointer (SIGSEGV)
+ *   test.evaluate_abort   evaluate() calls abort() when input x > 1 (as an escaping C++
+ *                         exception would, through std::terminate) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ftb_plugin.h"
 
@@ -129,6 +134,43 @@ static ftb_status_t eval_nan(ftb_instance_t* instance, const ftb_context_t* ctx,
   return FTB_STATUS_OK;
 }
 
+static ftb_status_t eval_huge(ftb_instance_t* instance, const ftb_context_t* ctx, double* out,
+                              ftb_partials_t* partials) {
+  const inst_t* s = (const inst_t*)instance;
+  const size_t pairs = 500000;
+  char* msg = (char*)malloc(1 + 2 * pairs + 1);
+  size_t k;
+  (void)ctx;
+  (void)out;
+  (void)partials;
+  if (!msg) return FTB_STATUS_ERROR;
+  msg[0] = 'x';
+  for (k = 0; k < pairs; ++k)
+    memcpy(msg + 1 + 2 * k, "\xc3\xa9", 2);
+  msg[1 + 2 * pairs] = '\0';
+  s->host->set_error(s->host, msg);
+  free(msg);
+  return FTB_STATUS_ERROR;
+}
+static ftb_status_t create_crash(const ftb_plugin_t* p, const ftb_host_t* host,
+                                 const ftb_value_t* params, ftb_instance_t** out) {
+  volatile int* nowhere = NULL;
+  (void)p;
+  (void)host;
+  (void)params;
+  (void)out;
+  *nowhere = 1;
+  return FTB_STATUS_OK;
+}
+static ftb_status_t eval_abort(ftb_instance_t* instance, const ftb_context_t* ctx, double* out,
+                               ftb_partials_t* partials) {
+  (void)instance;
+  (void)partials;
+  if (ctx->inputs[0] > 1.0) abort();
+  out[0] = ctx->inputs[0];
+  return FTB_STATUS_OK;
+}
+
 #define PLUGIN(var, ID, NPARAM, PARAMS, CREATE, EVAL, COMMIT, FLAGS)    \
   static const ftb_plugin_t var = {.struct_size = sizeof(ftb_plugin_t), \
                                    .id = ID,                            \
@@ -151,10 +193,14 @@ PLUGIN(p_error, "test.create_error", 0, NULL, create_error, eval_ok, NULL, 0);
 PLUGIN(p_silent, "test.silent", 0, NULL, create_keep, eval_silent, commit_odd, 0);
 PLUGIN(p_evalfail, "test.evaluate_fails", 0, NULL, create_keep, eval_fails, commit_fails, 0);
 PLUGIN(p_nan, "test.nan", 0, NULL, create_keep, eval_nan, NULL, FTB_PLUGIN_PROVIDES_PARTIALS);
+PLUGIN(p_huge, "test.huge_message", 0, NULL, create_keep, eval_huge, NULL, 0);
+PLUGIN(p_crash, "test.create_crash", 0, NULL, create_crash, eval_ok, NULL, 0);
+PLUGIN(p_abort, "test.evaluate_abort", 0, NULL, create_keep, eval_abort, NULL, 0);
 
-static const ftb_plugin_t* const plugins[] = {&p_invalid, &p_error, &p_silent, &p_evalfail, &p_nan};
-static const ftb_plugin_library_t library = {FTB_ABI_VERSION, sizeof(ftb_plugin_library_t), 5,
-                                             plugins};
+static const ftb_plugin_t* const plugins[] = {&p_invalid, &p_error, &p_silent, &p_evalfail,
+                                              &p_nan,     &p_huge,  &p_crash,  &p_abort};
+static const ftb_plugin_library_t library = {FTB_ABI_VERSION, sizeof(ftb_plugin_library_t),
+                                             sizeof plugins / sizeof plugins[0], plugins};
 
 FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
   return &library;
