@@ -120,6 +120,14 @@ static double next_reference(const speed_pi_t* s, double h) {
   return s->reference + clamp(s->target_speed - s->reference, -step, step);
 }
 
+/* The law over the step in ctx, shared by evaluate() and commit(): r_{n+1}, e_{n+1} and the
+ * unclamped u_{n+1}, from the committed state. Stores nothing. */
+static double command(const speed_pi_t* s, const ftb_context_t* ctx, double* r, double* e) {
+  *r = next_reference(s, ctx->step_size_s);
+  *e = *r - ctx->crank_speed_rad_s;
+  return s->kp * *e + s->integrator;
+}
+
 static int enabled(const ftb_context_t* ctx) {
   return ctx->inputs[IN_ENABLE] >= 0.5;
 }
@@ -163,13 +171,12 @@ static void speed_pi_destroy(ftb_instance_t* instance) {
 static ftb_status_t speed_pi_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,
                                       double* outputs, ftb_partials_t* partials) {
   const speed_pi_t* s = (const speed_pi_t*)instance;
-  double e, u;
+  double r, e, u;
   if (!enabled(ctx)) {
     outputs[OUT_TORQUE] = 0.0; /* partials stay zero (the host zeroed them) */
     return FTB_STATUS_OK;
   }
-  e = next_reference(s, ctx->step_size_s) - ctx->crank_speed_rad_s;
-  u = s->kp * e + s->integrator;
+  u = command(s, ctx, &r, &e);
   outputs[OUT_TORQUE] = clamp(u, s->min_torque, s->max_torque);
   if (partials && u > s->min_torque && u < s->max_torque)
     partials->d_dcrank_speed[OUT_TORQUE] = -s->kp;
@@ -184,9 +191,7 @@ static ftb_status_t speed_pi_commit(ftb_instance_t* instance, const ftb_context_
     s->reference = ctx->crank_speed_rad_s;
     return FTB_STATUS_OK;
   }
-  r = next_reference(s, ctx->step_size_s);
-  e = r - ctx->crank_speed_rad_s;
-  u = s->kp * e + s->integrator;
+  u = command(s, ctx, &r, &e);
   /* Conditional integration: hold while saturated and the error pushes deeper. */
   if (!((u >= s->max_torque && e > 0.0) || (u <= s->min_torque && e < 0.0)))
     s->integrator += s->ki * ctx->step_size_s * e;
