@@ -30,9 +30,9 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + tmp);
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fflush(f);
-  std::fclose(f);
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  // A full disk shows at fclose at the latest: never rename a cut file over the last good one.
+  if (std::fclose(f) != 0 || !written) throw std::runtime_error("cannot write " + tmp);
   std::filesystem::rename(tmp, path);
 }
 }  // namespace
