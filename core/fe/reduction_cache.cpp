@@ -260,8 +260,9 @@ ReducedPart partOf(const unsigned char* data, std::size_t size) {
   require(r.u32() == kEndMarker, "end marker missing");
   require(r.atEnd(), "bytes after the end marker");
 
-  // Consistency: every size follows from n and the surface size.
-  const Eigen::Index n = p.size();
+  // Consistency: every size follows from n and the surface size (summed in 64 bits: both
+  // counts come from the file, and their int sum could overflow).
+  const Eigen::Index n = static_cast<Eigen::Index>(p.boundary_dofs) + p.mode_count;
   const Eigen::Index ns = static_cast<Eigen::Index>(p.surface.node_ids.size());
   require(p.mode_frequencies_hz.rows() == p.mode_count && p.mode_frequencies_hz.cols() == 1,
           "frequency count");
@@ -279,6 +280,13 @@ ReducedPart partOf(const unsigned char* data, std::size_t size) {
   require(p.kg_load.empty() || p.kg_load.size() == ReducedPart::kLoadCaseCount, "kg_load count");
   for (const auto& m : p.kg_load)
     require(m.rows() == n && m.cols() == n, "kg_load size");
+  // The load-case matrices are empty when not computed, else one column per load case.
+  const auto loadCases = [](const Eigen::MatrixXd& m, Eigen::Index rows) {
+    return m.size() == 0 || (m.rows() == rows && m.cols() == ReducedPart::kLoadCaseCount);
+  };
+  require(loadCases(p.load_participation, n), "load participation size");
+  require(loadCases(p.load_surface_stress, 6 * ns), "load-case stress size");
+  require(loadCases(p.load_surface_displacement, 3 * ns), "load-case displacement size");
   int boundary = 0;
   for (const auto& s : p.supernodes) {
     require(s.first == boundary, "supernode layout");

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 #include <catch2/catch.hpp>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +64,29 @@ void checkSame(const ReducedPart& a, const ReducedPart& b) {
   REQUIRE(a.supernodes.size() == b.supernodes.size());
   CHECK(a.supernodes[1].name == b.supernodes[1].name);
   CHECK(a.supernodes[1].spider_node_count == b.supernodes[1].spider_node_count);
+}
+
+// Little-endian field access in a cache file's bytes (the layout of reduction_cache.h).
+void put64(std::vector<char>& b, std::size_t pos, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k)
+    b[pos + k] = static_cast<char>(v >> (8 * k));
+}
+void put32(std::vector<char>& b, std::size_t pos, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k)
+    b[pos + k] = static_cast<char>(v >> (8 * k));
+}
+
+// Recompute the payload length, payload checksum and header checksum of edited bytes, as a
+// deliberate tamperer would: only the payload's own consistency checks can then refuse it.
+void resign(std::vector<char>& b) {
+  constexpr std::size_t kHeader = 64;
+  put64(b, 32, b.size() - kHeader);
+  ContentHash sum;
+  sum.add(b.data() + kHeader, b.size() - kHeader);
+  const ContentHash::Digest d = sum.digest();
+  put64(b, 40, d[0]);
+  put64(b, 48, d[1]);
+  put64(b, 56, xxh64(b.data(), 56, 0));
 }
 
 }  // namespace
@@ -152,6 +177,73 @@ TEST_CASE("a tampered or truncated cache is detected, never trusted, and rebuilt
   checkSame(good, rebuilt);
   loadOrReduce(f.model, f.supernodes, f.settings, f.path, &r);
   CHECK(r.status == CacheResult::Status::kHit);
+}
+
+TEST_CASE(
+    "a re-signed cache with absurd or inconsistent sizes is refused as corrupt before "
+    "anything of that size is allocated",
+    "[reduction_cache]") {
+  Fixture f;
+  CacheResult r;
+  const ReducedPart good = loadOrReduce(f.model, f.supernodes, f.settings, f.path, &r);
+  const std::vector<char> original = f.bytes();
+  const ContentHash::Digest key = reductionKey(f.model, f.supernodes, f.settings);
+  const auto refused = [&](const std::vector<char>& b, const char* what) {
+    f.write(b);
+    ReducedPart p;
+    const CacheResult c = loadReducedPart(f.path, key, p);
+    INFO(what << ": " << c.message);
+    CHECK(c.status == CacheResult::Status::kCorrupt);
+    CHECK(c.message.find("inconsistent payload") != std::string::npos);
+  };
+  // Byte offsets in the payload (after the 64-byte header): the mesh file name's length, the
+  // three sizes, the supernode count, then the supernodes and the frequency matrix's rows.
+  constexpr std::size_t kPayload = 64;
+  const std::size_t sizes = kPayload + 8 + good.mesh_file.size();
+  std::size_t frequencies = sizes + 12 + 8;
+  for (const auto& s : good.supernodes)
+    frequencies +=
+        8 + s.name.size() + 8 + 24 + 4 + 8 + 4 * s.components.size() + 8 + s.spider.size() + 4;
+  const std::pair<std::size_t, std::uint64_t> huge[] = {
+      {kPayload, std::uint64_t{1} << 62},           // string length
+      {sizes + 12, std::uint64_t{1} << 40},         // supernode count
+      {frequencies, (std::uint64_t{1} << 31) - 1},  // matrix rows (within the absurd-size guard)
+      {frequencies, ~std::uint64_t{0}}};
+  for (const auto& [pos, value] : huge) {
+    std::vector<char> b = original;
+    put64(b, pos, value);
+    resign(b);
+    refused(b, "huge size");
+  }
+  // Boundary and mode counts whose int sum overflows.
+  std::vector<char> b = original;
+  put32(b, sizes + 4, INT_MAX);
+  put32(b, sizes + 8, INT_MAX);
+  resign(b);
+  refused(b, "overflowing counts");
+
+  // Well-formed files (written by saveReducedPart, so signed) whose matrices disagree in size.
+  const auto inconsistent = [&](const char* what, auto&& edit) {
+    ReducedPart p = good;
+    edit(p);
+    saveReducedPart(f.path, p);
+    refused(f.bytes(), what);
+  };
+  inconsistent("stiffness", [](ReducedPart& p) { p.stiffness.conservativeResize(2, 2); });
+  inconsistent("supernode component", [](ReducedPart& p) { p.supernodes[0].components[0] = 7; });
+  inconsistent("face node", [](ReducedPart& p) { p.surface.faces[0].nodes[0] = 1 << 30; });
+  inconsistent("load participation",
+               [](ReducedPart& p) { p.load_participation.conservativeResize(3, 12); });
+  inconsistent("load-case stress", [](ReducedPart& p) {
+    p.load_surface_stress.conservativeResize(Eigen::NoChange, 5);
+  });
+  inconsistent("load-case displacement", [](ReducedPart& p) {
+    p.load_surface_displacement.conservativeResize(7, Eigen::NoChange);
+  });
+  // And the untouched part still reads back.
+  saveReducedPart(f.path, good);
+  ReducedPart back;
+  CHECK(loadReducedPart(f.path, key, back).status == CacheResult::Status::kHit);
 }
 
 TEST_CASE("the cache key follows the content of INCLUDEd files, not their comments or layout",
