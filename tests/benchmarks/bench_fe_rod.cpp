@@ -198,9 +198,14 @@ int main(int argc, char** argv) {
             "ENDDATA\n";
   }
   const std::string bdf = workdir + "/rod.bdf";
+  // The phases hand their results back in files: remove an earlier run's, so that a phase that
+  // fails reports nothing instead of that run's numbers (above all ccx's .dat).
+  const std::string ftb_out = workdir + "/ftb_modes.txt", ccx_dat = workdir + "/rod_ccx.dat",
+                    cb_out = workdir + "/ftb_reduce.txt";
+  for (const std::string& stale : {ftb_out, ccx_dat, cb_out})
+    std::remove(stale.c_str());
 
   // --- 2. FTB modes ---
-  const std::string ftb_out = workdir + "/ftb_modes.txt";
   Phase ftb;
   if (run_modes)
     ftb = inChild([&]() {
@@ -263,7 +268,7 @@ int main(int argc, char** argv) {
           ccx.peak_mb = std::atof(line.substr(line.find(key) + key.size()).c_str()) / 1024.0;
       ccx_memory_source = "/usr/bin/time -v";
     }
-    std::ifstream dat(workdir + "/rod_ccx.dat");
+    std::ifstream dat(ccx_dat);
     std::stringstream text;
     text << dat.rdbuf();
     for (double lambda : ftb::fe::test::parseCcxEigenvalues(text.str()))
@@ -271,7 +276,6 @@ int main(int argc, char** argv) {
   }
 
   // --- 4. Craig–Bampton ---
-  const std::string cb_out = workdir + "/ftb_reduce.txt";
   const Phase cb = inChild([&]() {
     auto t0 = Clock::now();
     ftb::fe::FeModel model = ftb::fe::readBdf(bdf);
