@@ -15,6 +15,7 @@
 
 #include "base/demand.h"
 #include "base/input_error.h"
+#include "linalg/so3.h"
 #include "linalg/sparse_cholesky.h"
 
 namespace ftb::fe {
@@ -36,16 +37,13 @@ constexpr double kRankTolerance = 1e-9;
 // Up to this many interior DOFs the fixed-interface modes are found densely (any count).
 constexpr int kDenseInterior = 400;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return s;
-}
+// The index pairs (a, b) of the six symmetric components xx, yy, zz, xy, yz, zx: of the stress
+// (Voigt order of SolidElement) and of the ωₐω_b load cases (ReducedPart::loadCaseNames()).
+constexpr int kSymmetricPairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
 
 // The acceleration field coefficient matrix A_L of the six ωₐω_b load cases: a(X) = A_L X.
 Eigen::Matrix3d centripetalMatrix(int k) {
-  static const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
-  const int a = pairs[k][0], b = pairs[k][1];
+  const int a = kSymmetricPairs[k][0], b = kSymmetricPairs[k][1];
   const Eigen::Vector3d ea = Eigen::Vector3d::Unit(a), eb = Eigen::Vector3d::Unit(b);
   if (a == b) return ea * ea.transpose() - Eigen::Matrix3d::Identity();
   return ea * eb.transpose() + eb * ea.transpose();
@@ -571,16 +569,15 @@ Eigen::MatrixXd CraigBampton::Impl::inertiaLoads(const SparseMatrix& Mb) const {
     const Eigen::Vector3d& o = cm.offset_basic;
     for (int L = 0; L < 6; ++L) {
       const Eigen::Matrix3d A = centripetalMatrix(L);
-      static const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
-      const Eigen::Vector3d ea = Eigen::Vector3d::Unit(pairs[L][0]);
-      const Eigen::Vector3d eb = Eigen::Vector3d::Unit(pairs[L][1]);
+      const Eigen::Vector3d ea = Eigen::Vector3d::Unit(kSymmetricPairs[L][0]);
+      const Eigen::Vector3d eb = Eigen::Vector3d::Unit(kSymmetricPairs[L][1]);
       // ω×(Jω) = Σ ωₐω_b eₐ×J e_b; the symmetric coefficient of the pair (a, b).
       const Eigen::Vector3d gyro =
-          pairs[L][0] == pairs[L][1]
+          kSymmetricPairs[L][0] == kSymmetricPairs[L][1]
               ? Eigen::Vector3d(ea.cross(cm.inertia * ea))
               : Eigen::Vector3d(ea.cross(cm.inertia * eb) + eb.cross(cm.inertia * ea));
       f.block<3, 1>(d, 6 + L) += -cm.mass * (A * o);
-      f.block<3, 1>(d + 3, 6 + L) += -cm.mass * skew(o) * (A * o) - gyro;
+      f.block<3, 1>(d + 3, 6 + L) += -cm.mass * ftb::skew(o) * (A * o) - gyro;
     }
   }
   return f;
@@ -688,9 +685,9 @@ std::vector<Eigen::MatrixXd> CraigBampton::Impl::reducedGeometricStiffness(
       sig.noalias() = D * eps;
       S.middleRows(used, 6) = sig;
       // P_ab = A_aᵀ A_b over the basis columns: xx, yy, zz, then xy, yz, zx (+ transposes).
-      static const int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
       for (int c = 0; c < 6; ++c)
-        P[c].noalias() = dv * A[pair[c][0]].leftCols(n).transpose() * A[pair[c][1]].leftCols(n);
+        P[c].noalias() = dv * A[kSymmetricPairs[c][0]].leftCols(n).transpose() *
+                         A[kSymmetricPairs[c][1]].leftCols(n);
       for (int c = 0; c < 6; ++c) {
         double* q = Q.col(used + c).data();
         const Eigen::MatrixXd& p = P[c];

@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "linalg/so3.h"
+
 namespace ftb::fe {
 
 const std::array<const char*, ReducedPart::kLoadCaseCount>& ReducedPart::loadCaseNames() {
@@ -14,9 +16,7 @@ const std::array<const char*, ReducedPart::kLoadCaseCount>& ReducedPart::loadCas
 
 Eigen::Matrix3d ReducedPart::Inertia::inertiaAboutCentre() const {
   // ∫ρ X̃ᵀX̃ = J_c + m c̃ᵀc̃ with c the centre of mass.
-  const Eigen::Vector3d c = centreOfMass();
-  Eigen::Matrix3d cc;
-  cc << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+  const Eigen::Matrix3d cc = ftb::skew(centreOfMass());
   return inertia - mass * cc.transpose() * cc;
 }
 

@@ -9,6 +9,7 @@
 #include "base/input_error.h"
 #include "box_mesh.h"
 #include "linalg/generalized_eigen_solver.h"
+#include "linalg/so3.h"
 #include "linalg/sparse_cholesky.h"
 
 using namespace ftb::fe;
@@ -571,11 +572,6 @@ TEST_CASE("the second-order inertia shape integrals reproduce the box's closed f
   for (int a = 0; a < 3; ++a)
     for (int d = 0; d < 3; ++d)
       XX(a, d) = a == d ? m * size(a) * size(a) / 3.0 : m * c(a) * c(d);
-  const auto skew = [](const Eigen::Vector3d& v) {
-    Eigen::Matrix3d s;
-    s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return s;
-  };
   const auto contractPP = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
     Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
     for (int k = 0; k < n; ++k)
@@ -593,7 +589,7 @@ TEST_CASE("the second-order inertia shape integrals reproduce the box's closed f
       CHECK((tt - m * ea * ed.transpose()).norm() <= kMassPropertyTolerance * m);
       // rotations: ∫ρ (e_a × X)(e_d × X)ᵀ = ẽ_a ∫ρXXᵀ ẽ_dᵀ
       const Eigen::Matrix3d rr = contractPP(Rr.col(3 + a), Rr.col(3 + d));
-      const Eigen::Matrix3d rr_exact = skew(ea) * XX * skew(ed).transpose();
+      const Eigen::Matrix3d rr_exact = ftb::skew(ea) * XX * ftb::skew(ed).transpose();
       CHECK((rr - rr_exact).norm() <= kMassPropertyTolerance * XX.norm());
     }
   for (int a = 0; a < 3; ++a) {
