@@ -1,8 +1,11 @@
 #include "cli_args.h"
 
 #include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "base/closest_match.h"
 
@@ -48,7 +51,8 @@ bool CliArgs::parse(const std::vector<std::string>& args) {
       const Spec* s = find(a);
       if (!s) {
         std::vector<std::string> names;
-        for (const Spec& sp : specs_) names.push_back(sp.name);
+        for (const Spec& sp : specs_)
+          names.push_back(sp.name);
         const std::string hint = didYouMean(a, names);
         throw UsageError{"unknown option '" + a + "'" + (hint.empty() ? "" : " (" + hint + ")")};
       }
@@ -65,7 +69,8 @@ bool CliArgs::parse(const std::vector<std::string>& args) {
       if (has_inline) {
         v = inline_value;
       } else {
-        if (i + 1 >= args.size()) throw UsageError{"option '" + a + "' needs a value " + s->metavar};
+        if (i + 1 >= args.size())
+          throw UsageError{"option '" + a + "' needs a value " + s->metavar};
         v = args[++i];
       }
       if (!s->repeatable && has(a)) throw UsageError{"option '" + a + "' given twice"};
@@ -109,8 +114,11 @@ double CliArgs::number(const std::string& name, double fallback) const {
   if (!has(name)) return fallback;
   const std::string v = value(name);
   char* end = nullptr;
+  errno = 0;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0') throw UsageError{"option '" + name + "' expects a number, got '" + v + "'"};
+  // strtod also reads "inf" and "nan"; neither is a number of seconds or hertz.
+  if (v.empty() || *end != '\0' || !std::isfinite(x) || errno == ERANGE)
+    throw UsageError{"option '" + name + "' expects a finite number, got '" + v + "'"};
   return x;
 }
 
@@ -118,8 +126,13 @@ int CliArgs::integer(const std::string& name, int fallback) const {
   if (!has(name)) return fallback;
   const std::string v = value(name);
   char* end = nullptr;
+  errno = 0;
   const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') throw UsageError{"option '" + name + "' expects an integer, got '" + v + "'"};
+  if (v.empty() || *end != '\0')
+    throw UsageError{"option '" + name + "' expects an integer, got '" + v + "'"};
+  // Narrowing to int would wrap silently: 4294967297 modes would become 1.
+  if (errno == ERANGE || x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+    throw UsageError{"option '" + name + "' expects an integer, got '" + v + "' (out of range)"};
   return static_cast<int>(x);
 }
 
@@ -127,8 +140,10 @@ std::string CliArgs::help() const {
   std::string h = "usage: " + usage_ + "\n\n" + description_ + "\n\noptions:\n";
   for (const Spec& s : specs_) {
     std::string left = "  " + s.name + (s.metavar.empty() ? "" : " " + s.metavar);
-    if (left.size() < 26) left.resize(26, ' ');
-    else left += "  ";
+    if (left.size() < 26)
+      left.resize(26, ' ');
+    else
+      left += "  ";
     h += left + s.doc + (s.repeatable ? " (repeatable)" : "") + "\n";
   }
   return h;
