@@ -289,11 +289,6 @@ bool isNonFiniteWord(std::string_view s) {
          lower == "nan";
 }
 
-std::string expectation(QuantityKind kind) {
-  const QuantityKindInfo& k = kindInfo(kind);
-  return std::string(k.noun) + " (" + k.examples + ")";
-}
-
 // The first kind with this dimension, preferring one whose SI unit is written `unit_text`
 // (so a declared "J" reads "an energy", not "a moment").
 const QuantityKindInfo* kindOf(const Dimension& d, std::string_view unit_text) {
@@ -411,8 +406,9 @@ double parseQuantity(std::string_view text, QuantityKind kind, const SourceLocat
   } catch (const InputError& e) {
     // Say which kind of quantity was expected, not just "a number".
     if (e.message().rfind("expected a number or", 0) == 0)
-      throw InputError(where, subject,
-                       "expected " + expectation(kind) + ", got '" + std::string(trim(text)) + "'");
+      throw InputError(
+          where, subject,
+          "expected " + describeKind(kind) + ", got '" + std::string(trim(text)) + "'");
     throw;
   }
   if (q.unit.empty()) return q.number;
@@ -420,12 +416,17 @@ double parseQuantity(std::string_view text, QuantityKind kind, const SourceLocat
   const std::optional<Unit> unit = parseUnit(q.unit, &why, &hint);
   if (!unit)
     throw InputError(where, subject,
-                     why + " in '" + std::string(trim(text)) + "'; expected " + expectation(kind),
+                     why + " in '" + std::string(trim(text)) + "'; expected " + describeKind(kind),
                      hint);
   if (kind != QuantityKind::Any && unit->dimension != kindInfo(kind).dimension)
     throw InputError(where, subject,
-                     "expected " + expectation(kind) + ", got '" + std::string(trim(text)) + "'");
+                     "expected " + describeKind(kind) + ", got '" + std::string(trim(text)) + "'");
   return q.number * unit->factor_to_si;
+}
+
+std::string describeKind(QuantityKind kind) {
+  const QuantityKindInfo& k = kindInfo(kind);
+  return std::string(k.noun) + " (" + k.examples + ")";
 }
 
 std::string describeDimension(const Dimension& dimension) {

@@ -109,6 +109,9 @@ double parseQuantity(std::string_view text, QuantityKind kind, const SourceLocat
 double convertToUnit(std::string_view text, std::string_view declared_unit,
                      const SourceLocation& where, const std::string& subject);
 
+/// "an angular speed (rad/s, rpm, r/min)": what a value of this kind must be, for messages.
+std::string describeKind(QuantityKind kind);
+
 /// "a pressure (Pa, kPa, MPa, GPa, bar)" for the known kind of this dimension, or
 /// "a quantity of dimension m^3" — used in messages about declared units.
 std::string describeDimension(const Dimension& dimension);

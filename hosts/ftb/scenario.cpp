@@ -49,58 +49,6 @@ const char* toString(ForceType type) {
   return "?";
 }
 
-const char* toString(SensorType type) {
-  switch (type) {
-    case SensorType::Signal:
-      return "signal";
-    case SensorType::Point:
-      return "point";
-    case SensorType::Joint:
-      return "joint";
-    case SensorType::Distance:
-      return "distance";
-    case SensorType::KineticEnergy:
-      return "kinetic_energy";
-  }
-  return "?";
-}
-
-const char* toString(SensorQuantity quantity) {
-  switch (quantity) {
-    case SensorQuantity::Value:
-      return "value";
-    case SensorQuantity::Position:
-      return "position";
-    case SensorQuantity::Velocity:
-      return "velocity";
-    case SensorQuantity::Acceleration:
-      return "acceleration";
-    case SensorQuantity::ReactionForce:
-      return "reaction_force";
-    case SensorQuantity::ReactionMoment:
-      return "reaction_moment";
-    case SensorQuantity::Energy:
-      return "energy";
-  }
-  return "?";
-}
-
-const char* toString(BuiltinSignal signal) {
-  switch (signal) {
-    case BuiltinSignal::Time:
-      return "time";
-    case BuiltinSignal::CrankAngle:
-      return "crank_angle";
-    case BuiltinSignal::CycleAngle:
-      return "cycle_angle";
-    case BuiltinSignal::CrankSpeed:
-      return "crank_speed";
-    case BuiltinSignal::CrankAcceleration:
-      return "crank_acceleration";
-  }
-  return "?";
-}
-
 const char* unitOf(BuiltinSignal signal) {
   switch (signal) {
     case BuiltinSignal::Time:

@@ -300,13 +300,9 @@ struct Scenario {
 /// checking the ports of PluginOutput references once the plugins are resolved.
 std::vector<const SignalRef*> signalReferences(const Scenario& scenario);
 
-/// The words the file uses: "revolute", "joint_torque", "reaction_force", ...
+/// The words the file uses, for messages: "revolute", "joint_torque", ...
 const char* toString(JointType type);
 const char* toString(ForceType type);
-const char* toString(SensorType type);
-const char* toString(SensorQuantity quantity);
-/// "time", "crank_angle", "cycle_angle", "crank_speed", "crank_acceleration"
-const char* toString(BuiltinSignal signal);
 /// SI unit of a built-in signal: "s", "rad", "rad/s", "rad/s^2".
 const char* unitOf(BuiltinSignal signal);
 

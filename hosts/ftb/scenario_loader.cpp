@@ -306,13 +306,8 @@ class Loader {
     fail(f, "expected " + expected + ", got " + describe(f.node));
   }
 
-  static std::string expectation(QuantityKind kind) {
-    const QuantityKindInfo& k = kindInfo(kind);
-    return std::string(k.noun) + " (" + k.examples + ")";
-  }
-
   double number(const Field& f, QuantityKind kind) const {
-    return parseQuantity(scalar(f, expectation(kind)), kind, f.where, f.path);
+    return parseQuantity(scalar(f, describeKind(kind)), kind, f.where, f.path);
   }
 
   double positive(const Field& f, QuantityKind kind) const {
@@ -360,7 +355,7 @@ class Loader {
   }
 
   Vec3 vec3(const Field& f, QuantityKind kind) const {
-    const std::string expected = "a list of 3 numbers, " + expectation(kind);
+    const std::string expected = "a list of 3 numbers, " + describeKind(kind);
     const std::vector<Field> items = list(f, expected);
     if (items.size() != 3)
       fail(f, "expected " + expected + ", got " + std::to_string(items.size()) + " numbers");
@@ -505,7 +500,7 @@ class Loader {
   ValueSource valueSource(const Field& f, QuantityKind kind) const {
     ValueSource v;
     v.where = f.where;
-    const std::string text = scalar(f, expectation(kind) + " or a signal name");
+    const std::string text = scalar(f, describeKind(kind) + " or a signal name");
     if (startsLikeNumber(text)) {
       v.constant = number(f, kind);
     } else {
@@ -562,14 +557,10 @@ class Loader {
       const MapReader m(loc_, e.value, "a part (a map with type, mass, center_of_mass, inertia)");
       static const std::vector<std::string> keys = {"type",    "mass",     "center_of_mass",
                                                     "inertia", "velocity", "angular_velocity"};
-      std::optional<Field> t = m.get("type");
-      if (!t) {
-        m.allow(keys);
-        m.need("type", "rigid");
-      }
-      if (t->node.IsScalar() && t->node.Scalar() == "fe")
+      if (const std::optional<Field> t = m.get("type");
+          t && t->node.IsScalar() && t->node.Scalar() == "fe")
         fail(*t, "FE parts are not supported in this version", "use type: rigid");
-      choice(*t, {"rigid"});
+      variantType(m, keys, {"rigid"});
       m.allow(keys);
       p.type = PartType::Rigid;
       p.mass_kg = positive(m.need("mass", "kg"), QuantityKind::Mass);
