@@ -279,8 +279,9 @@ TEST_CASE(
       ++loaded;
     } catch (const InputError& e) {
       ++refused;
-      // Every refusal says where.
+      // Every refusal says where: the file and a line in it.
       if (e.where().file != "fuzz.yaml") FAIL("error without the file: " << e.what());
+      if (e.where().line < 1) FAIL("error without a line: " << e.what() << " for:\n" << text);
     } catch (const std::exception& e) {
       FAIL("mutation " << i << " threw " << e.what() << " for:\n" << text);
     }
