@@ -8,6 +8,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "ftb_plugin.h"
+#include "json_writer.h"
 #include "plugin_params.h"
 #include "plugin_registry.h"
 
@@ -136,117 +137,121 @@ std::string listText(const PluginRegistry& reg) {
 
 // --- JSON (stdout, machine-readable) ---
 
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (const unsigned char c : s) {
-    switch (c) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      case '\r':
-        o += "\\r";
-        break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += static_cast<char>(c);
-        }
-    }
-  }
-  return o + "\"";
-}
-
-std::string jsonNumber(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
-std::string jsonValue(const ftb_value_t& v) {
+void jsonValue(JsonWriter& w, const ftb_value_t& v) {
   switch (v.type) {
     case FTB_TYPE_NUMBER:
-      return jsonNumber(v.as.number);
+      w.value(v.as.number);
+      return;
     case FTB_TYPE_INTEGER:
-      return std::to_string(v.as.integer);
+      w.value(static_cast<long>(v.as.integer));
+      return;
     case FTB_TYPE_BOOL:
-      return v.as.boolean ? "true" : "false";
+      w.value(v.as.boolean != 0);
+      return;
     case FTB_TYPE_STRING:
-      return jsonString(v.as.string);
-    case FTB_TYPE_NUMBER_LIST: {
-      std::string s = "[";
+      w.value(v.as.string);
+      return;
+    case FTB_TYPE_NUMBER_LIST:
+      w.beginArray();
       for (uint32_t i = 0; i < v.count; ++i)
-        s += (i ? "," : "") + jsonNumber(v.as.list[i]);
-      return s + "]";
-    }
+        w.value(v.as.list[i]);
+      w.endArray();
+      return;
     default:
-      return "null";
+      w.null();
   }
 }
 
 std::string listJson(const PluginRegistry& reg) {
   const ftb_version_t abi = FTB_ABI_VERSION;
-  std::string o = "{\"abi_version\":" + jsonString(versionString(abi)) + ",\"search_path\":[";
-  for (size_t i = 0; i < reg.searched().size(); ++i) {
-    const PluginFolder& f = reg.searched()[i];
-    o += std::string(i ? "," : "") + "{\"path\":" + jsonString(f.path) +
-         ",\"origin\":" + jsonString(originName(f.origin)) + "}";
+  JsonWriter w;
+  w.beginObject();
+  w.key("abi_version").value(versionString(abi));
+  w.key("search_path").beginArray();
+  for (const PluginFolder& f : reg.searched()) {
+    w.beginObject();
+    w.key("path").value(f.path);
+    w.key("origin").value(originName(f.origin));
+    w.endObject();
   }
-  o += "],\"warnings\":[";
-  for (size_t i = 0; i < reg.warnings().size(); ++i)
-    o += std::string(i ? "," : "") + jsonString(reg.warnings()[i]);
-  o += "],\"plugins\":[";
-  for (size_t n = 0; n < reg.plugins().size(); ++n) {
-    const Plugin& p = reg.plugins()[n];
+  w.endArray();
+  w.key("warnings").beginArray();
+  for (const std::string& warning : reg.warnings())
+    w.value(warning);
+  w.endArray();
+  w.key("plugins").beginArray();
+  for (const Plugin& p : reg.plugins()) {
     const ftb_plugin_t& d = *p.descriptor;
-    o += std::string(n ? "," : "") + "{\"id\":" + jsonString(p.id) +
-         ",\"version\":" + jsonString(p.version) + ",\"description\":" + jsonString(p.description) +
-         ",\"library\":" + jsonString(p.library_path) +
-         ",\"abi_version\":" + jsonString(versionString(p.abi_version)) +
-         ",\"provides_partials\":" + ((d.flags & FTB_PLUGIN_PROVIDES_PARTIALS) ? "true" : "false") +
-         ",\"parameters\":[";
+    w.beginObject();
+    w.key("id").value(p.id);
+    w.key("version").value(p.version);
+    w.key("description").value(p.description);
+    w.key("library").value(p.library_path);
+    w.key("abi_version").value(versionString(p.abi_version));
+    w.key("provides_partials").value((d.flags & FTB_PLUGIN_PROVIDES_PARTIALS) != 0);
+    w.key("parameters").beginArray();
     for (uint32_t i = 0; i < d.param_count; ++i) {
       const ftb_param_desc_t& q = d.params[i];
-      const bool req = q.flags & FTB_PARAM_REQUIRED;
-      o += std::string(i ? "," : "") + "{\"name\":" + jsonString(q.name) +
-           ",\"type\":" + jsonString(paramTypeName(q.type)) + ",\"unit\":" + jsonString(q.unit) +
-           ",\"required\":" + (req ? "true" : "false") +
-           ",\"default\":" + (req ? "null" : jsonValue(q.value)) +
-           ",\"min\":" + ((q.flags & FTB_PARAM_HAS_MIN) ? jsonNumber(q.min_value) : "null") +
-           ",\"max\":" + ((q.flags & FTB_PARAM_HAS_MAX) ? jsonNumber(q.max_value) : "null");
-      if (q.type == FTB_TYPE_NUMBER_LIST)
-        o += ",\"min_count\":" + std::to_string(q.min_count) +
-             ",\"max_count\":" + (q.max_count ? std::to_string(q.max_count) : "null");
-      o += ",\"doc\":" + jsonString(q.doc) + "}";
+      const bool required = q.flags & FTB_PARAM_REQUIRED;
+      w.beginObject();
+      w.key("name").value(q.name);
+      w.key("type").value(paramTypeName(q.type));
+      w.key("unit").value(q.unit);
+      w.key("required").value(required);
+      w.key("default");
+      if (required)
+        w.null();
+      else
+        jsonValue(w, q.value);
+      w.key("min");
+      if (q.flags & FTB_PARAM_HAS_MIN)
+        w.value(q.min_value);
+      else
+        w.null();
+      w.key("max");
+      if (q.flags & FTB_PARAM_HAS_MAX)
+        w.value(q.max_value);
+      else
+        w.null();
+      if (q.type == FTB_TYPE_NUMBER_LIST) {
+        w.key("min_count").value(static_cast<long>(q.min_count));
+        w.key("max_count");
+        if (q.max_count)
+          w.value(static_cast<long>(q.max_count));
+        else
+          w.null();
+      }
+      w.key("doc").value(q.doc);
+      w.endObject();
     }
-    o += "],\"inputs\":[";
+    w.endArray();
+    w.key("inputs").beginArray();
     for (uint32_t i = 0; i < d.input_count; ++i) {
       const ftb_port_desc_t& q = d.inputs[i];
-      o += std::string(i ? "," : "") + "{\"name\":" + jsonString(q.name) +
-           ",\"unit\":" + jsonString(q.unit) +
-           ",\"required\":" + ((q.flags & FTB_PORT_REQUIRED) ? "true" : "false") +
-           ",\"default\":" + jsonNumber(q.default_value) + ",\"doc\":" + jsonString(q.doc) + "}";
+      w.beginObject();
+      w.key("name").value(q.name);
+      w.key("unit").value(q.unit);
+      w.key("required").value((q.flags & FTB_PORT_REQUIRED) != 0);
+      w.key("default").value(q.default_value);
+      w.key("doc").value(q.doc);
+      w.endObject();
     }
-    o += "],\"outputs\":[";
+    w.endArray();
+    w.key("outputs").beginArray();
     for (uint32_t i = 0; i < d.output_count; ++i) {
       const ftb_port_desc_t& q = d.outputs[i];
-      o += std::string(i ? "," : "") + "{\"name\":" + jsonString(q.name) +
-           ",\"unit\":" + jsonString(q.unit) + ",\"doc\":" + jsonString(q.doc) + "}";
+      w.beginObject();
+      w.key("name").value(q.name);
+      w.key("unit").value(q.unit);
+      w.key("doc").value(q.doc);
+      w.endObject();
     }
-    o += "]}";
+    w.endArray();
+    w.endObject();
   }
-  return o + "]}\n";
+  w.endArray();
+  w.endObject();
+  return w.str();
 }
 
 }  // namespace
