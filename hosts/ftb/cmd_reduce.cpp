@@ -108,6 +108,16 @@ int runReduce(const Args& args) {
   const std::string out =
       cli.value("-o", (std::filesystem::path(mesh).replace_extension(".ftbsm")).string());
   const bool json = cli.has("--json");
+  // Checked now, not when the file is written after a reduction of minutes.
+  const std::filesystem::path out_path(out);
+  const std::filesystem::path out_folder =
+      out_path.has_parent_path() ? out_path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(out_path, ec))
+    throw UsageError{"-o: '" + out + "' is a folder; give the path of the .ftbsm file"};
+  if (!std::filesystem::is_directory(out_folder, ec))
+    throw UsageError{"-o: no folder '" + out_folder.string() + "' for '" + out +
+                     "'; create it or give another path"};
 
   const auto t_start = Clock::now();
   auto t0 = Clock::now();
@@ -132,9 +142,7 @@ int runReduce(const Args& args) {
   const bool hit = cache.status == fe::CacheResult::Status::kHit;
   const double wall_s = since(t_start);
   const Eigen::VectorXd f_free = part.frequenciesHz();
-  std::size_t file_bytes = 0;
-  std::error_code ec;
-  file_bytes = static_cast<std::size_t>(std::filesystem::file_size(out, ec));
+  const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(out, ec));
 
   if (json) {
     JsonWriter w;

@@ -19,6 +19,22 @@ namespace {
 extern "C" void onStopSignal(int) {
   BenchRun::requestStop();
 }
+
+// OUTDIR is created when the run starts; a file in its place (OUTDIR itself or a parent) is bad
+// input to refuse now, with exit 2, not a filesystem error after the model is built.
+void checkOutputFolder(const std::string& output_dir) {
+  std::error_code ec;
+  for (std::filesystem::path p = output_dir; !p.empty(); p = p.parent_path()) {
+    if (std::filesystem::exists(p, ec)) {
+      if (!std::filesystem::is_directory(p, ec))
+        throw UsageError{"-o: '" + p.string() + "' is a file, so the output folder '" + output_dir +
+                         "' cannot be made; give another OUTDIR"};
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
 }  // namespace
 
 int runRun(const Args& args) {
@@ -56,6 +72,7 @@ int runRun(const Args& args) {
 
   RunOptions options;
   options.output_dir = cli.value("-o", "results/" + std::filesystem::path(path).stem().string());
+  checkOutputFolder(options.output_dir);
   options.end_time = end_time;
   const bool quiet = cli.has("--quiet");
   options.progress = !quiet && isatty(STDERR_FILENO);
