@@ -19,13 +19,16 @@ void printHelp() {
       "ftb %s — flexible test bench for high-speed engines\n\n"
       "usage: ftb COMMAND [ARGS...]\n       ftb --version\n\ncommands:\n",
       ftb::host::kVersion);
-  for (const auto& c : ftb::host::commands()) std::printf("  %-10s %s\n", c.name, c.summary);
+  for (const auto& c : ftb::host::commands())
+    std::printf("  %-10s %s\n", c.name, c.summary);
   std::printf("\n`ftb COMMAND --help` describes a command.\n");
 }
 
+// One line, like an InputError: what is wrong and where to read how it is done right.
 int usageError(const std::string& command, const std::string& message) {
-  std::fprintf(stderr, "ftb%s%s: error: %s\n(see `ftb%s%s --help`)\n", command.empty() ? "" : " ",
-               command.c_str(), message.c_str(), command.empty() ? "" : " ", command.c_str());
+  const std::string ftb_command = command.empty() ? "ftb" : "ftb " + command;
+  std::fprintf(stderr, "%s: error: %s; see `%s --help`\n", ftb_command.c_str(), message.c_str(),
+               ftb_command.c_str());
   return 2;
 }
 
@@ -57,7 +60,8 @@ int main(int argc, char** argv) {
   }
   if (!command) {
     const std::string hint = ftb::didYouMean(word, names);
-    return usageError("", "unknown command '" + word + "'" + (hint.empty() ? "" : " (" + hint + ")"));
+    return usageError("",
+                      "unknown command '" + word + "'" + (hint.empty() ? "" : " (" + hint + ")"));
   }
   try {
     return command->run(std::vector<std::string>(all.begin() + 1, all.end()));

@@ -2,11 +2,8 @@
 #   cmake -DFTB=<ftb> -DSCENARIO=<yaml> -DPLUGINS=<dir> -DEXIT=<0|2> -DEXPECT=<text> -P this
 # EXIT 0: stdout holds EXPECT on one line, stderr is empty.
 # EXIT 2: stderr is exactly one line holding EXPECT, stdout is empty (no partial output).
-execute_process(COMMAND ${FTB} check ${SCENARIO} --plugins ${PLUGINS}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc STREQUAL EXIT)
-  message(FATAL_ERROR "exit code ${rc}, expected ${EXIT}\nstdout: ${out}\nstderr: ${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_test_support.cmake)
+ftb_run(${EXIT} out err check ${SCENARIO} --plugins ${PLUGINS})
 if(EXIT STREQUAL "0")
   set(main "${out}")
   set(other "${err}")

@@ -4,18 +4,12 @@
 # EXIT 0 (with --json): stdout is exactly one JSON object with the keys frequencies_hz, dofs and
 # wall_s; the first ZEROS frequencies are below 1 Hz (rigid-body modes), each FREQ entry matches
 # within its bounds (CMake has no real arithmetic: the caller
-# passes the bounds), dofs equals DOFS. EXIT 2: every EXPECT text is on stderr and
+# passes the bounds), dofs equals DOFS. EXIT 2: every EXPECT text is on the one line of stderr and
 # stdout is empty.
 string(REPLACE "|" ";" args "${ARGS}")
-execute_process(COMMAND ${FTB} modes ${args}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc STREQUAL EXIT)
-  message(FATAL_ERROR "exit code ${rc}, expected ${EXIT}\nstdout: ${out}\nstderr: ${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_test_support.cmake)
+ftb_run(${EXIT} out err modes ${args})
 if(NOT EXIT STREQUAL "0")
-  if(NOT out STREQUAL "")
-    message(FATAL_ERROR "bad input must print nothing on stdout, got: '${out}'")
-  endif()
   string(REPLACE "|" ";" expect "${EXPECT}")
   foreach(e IN LISTS expect)
     string(FIND "${err}" "${e}" pos)
@@ -57,14 +51,4 @@ if(DEFINED ZEROS AND ZEROS GREATER 0)
     endif()
   endforeach()
 endif()
-string(REPLACE "|" ";" freqs "${FREQ}")
-foreach(spec IN LISTS freqs)
-  string(REPLACE ":" ";" parts "${spec}")
-  list(GET parts 0 index)
-  list(GET parts 1 lo)
-  list(GET parts 2 hi)
-  string(JSON f GET "${out}" frequencies_hz ${index})
-  if(f LESS lo OR f GREATER hi)
-    message(FATAL_ERROR "frequency ${index} is ${f} Hz, expected ${lo} .. ${hi} Hz")
-  endif()
-endforeach()
+ftb_expect_frequencies("${out}" frequencies_hz "${FREQ}")

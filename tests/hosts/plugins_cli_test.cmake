@@ -3,21 +3,15 @@
 #         [-DJSON=ON] -P plugins_cli_test.cmake
 # EXIT 0: every EXPECT text is on stdout. With JSON, stdout must parse as JSON (so no log line
 # may land there) and EXPECT texts are "<json path>=<value>" pairs, e.g. "plugins.0.id=test.gain".
-# EXIT 2: every EXPECT text is on stderr and stdout is empty.
+# EXIT 2: every EXPECT text is on the one line of stderr and stdout is empty.
 string(REPLACE "|" ";" args "${ARGS}")
 string(REPLACE "|" ";" expect "${EXPECT}")
-execute_process(COMMAND ${FTB} plugins ${args}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc STREQUAL EXIT)
-  message(FATAL_ERROR "exit code ${rc}, expected ${EXIT}\nstdout: ${out}\nstderr: ${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_test_support.cmake)
+ftb_run(${EXIT} out err plugins ${args})
 if(EXIT STREQUAL "0")
   set(main "${out}")
 else()
   set(main "${err}")
-  if(NOT out STREQUAL "")
-    message(FATAL_ERROR "bad input must print nothing on stdout, got: '${out}'")
-  endif()
 endif()
 foreach(e IN LISTS expect)
   if(JSON)

@@ -9,8 +9,9 @@
 #   3. the file truncated to half: cache "corrupt", a warning on stderr, then "hit" again (the
 #      rebuilt file is good);
 #   4. another mode count: cache "stale";
-#   5. a malformed SPEC, and a bore that catches no node: exit 2, nothing on stdout, the reason
-#      on stderr.
+#   5. a malformed SPEC, and a bore that catches no node: exit 2, nothing on stdout, one line
+#      naming the supernode on stderr;
+#   6. an -o that is a folder or lies in a missing folder: exit 2, one line naming -o.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(part "${WORK}/part.ftbsm")
@@ -20,12 +21,10 @@ foreach(s IN LISTS specs)
   list(APPEND spec_args --supernode "${s}")
 endforeach()
 
+include(${CMAKE_CURRENT_LIST_DIR}/cli_test_support.cmake)
+
 function(reduce expect_rc out_var err_var)
-  execute_process(COMMAND ${FTB} reduce ${MESH} ${spec_args} -o ${part} --json ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc STREQUAL expect_rc)
-    message(FATAL_ERROR "ftb reduce ${ARGN}: exit ${rc}, expected ${expect_rc}\nstdout: ${out}\nstderr: ${err}")
-  endif()
+  ftb_run(${expect_rc} out err reduce ${MESH} ${spec_args} -o ${part} --json ${ARGN})
   set(${out_var} "${out}" PARENT_SCOPE)
   set(${err_var} "${err}" PARENT_SCOPE)
 endfunction()
@@ -54,17 +53,7 @@ string(JSON mass GET "${out}" mass_kg)
 if(mass LESS MASS_LO OR mass GREATER MASS_HI)
   message(FATAL_ERROR "mass ${mass} kg, expected ${MASS_LO} .. ${MASS_HI}")
 endif()
-string(REPLACE "|" ";" freqs "${FREQ}")
-foreach(f_spec IN LISTS freqs)
-  string(REPLACE ":" ";" parts "${f_spec}")
-  list(GET parts 0 index)
-  list(GET parts 1 lo)
-  list(GET parts 2 hi)
-  string(JSON f GET "${out}" free_free_frequencies_hz ${index})
-  if(f LESS lo OR f GREATER hi)
-    message(FATAL_ERROR "free-free frequency ${index} is ${f} Hz, expected ${lo} .. ${hi} Hz")
-  endif()
-endforeach()
+ftb_expect_frequencies("${out}" free_free_frequencies_hz "${FREQ}")
 if(NOT EXISTS "${part}")
   message(FATAL_ERROR "${part} was not written")
 endif()
@@ -103,14 +92,18 @@ expect_cache("${out}" "stale")
 
 # 5. bad input: exit 2, nothing on stdout
 foreach(bad "bore=0,0,0:0,0,1" "bore=0,0,0:0,0,1:1e6")
-  execute_process(COMMAND ${FTB} reduce ${MESH} --supernode "${bad}" -o ${part}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 2 OR NOT out STREQUAL "")
-    message(FATAL_ERROR "--supernode ${bad}: exit ${rc}, stdout '${out}' (expected 2 and nothing)")
-  endif()
+  ftb_run(2 out err reduce ${MESH} --supernode "${bad}" -o ${part})
   string(FIND "${err}" "supernode" pos)
   if(pos EQUAL -1)
     message(FATAL_ERROR "--supernode ${bad}: the error does not name the supernode: '${err}'")
+  endif()
+endforeach()
+# 6. an -o that cannot be written (a folder, a missing folder): exit 2 before any reduction
+foreach(bad_out "${WORK}" "${WORK}/no_such_folder/part.ftbsm")
+  ftb_run(2 out err reduce ${MESH} ${spec_args} -o "${bad_out}")
+  string(FIND "${err}" "-o: " pos)
+  if(pos EQUAL -1)
+    message(FATAL_ERROR "-o ${bad_out}: the error does not name -o: '${err}'")
   endif()
 endforeach()
 file(REMOVE_RECURSE "${WORK}")
