@@ -1,14 +1,17 @@
 #include "plugin_registry.h"
 
 #include <dlfcn.h>
+#include <elf.h>
 #include <link.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "base/closest_match.h"
@@ -185,11 +188,50 @@ void validatePorts(const ftb_port_desc_t* ports, uint32_t count, const char* kin
   }
 }
 
+// What makes `path` unfit for dlopen as a 64-bit ELF shared object, or "" when nothing does.
+// glibc maps the segments a program header names without checking them against the file size,
+// so a truncated .so (an interrupted copy) would die with SIGBUS inside dlopen; files that are
+// not ELF at all are left to dlopen, which reports them itself.
+std::string elfDefect(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";  // dlopen will say why it cannot open it
+  in.seekg(0, std::ios::end);
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  Elf64_Ehdr eh{};
+  if (!in.read(reinterpret_cast<char*>(&eh), sizeof eh) || std::memcmp(eh.e_ident, ELFMAG, SELFMAG))
+    return "";
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64) return "";  // dlopen reports the wrong class
+  const auto fits = [&](std::uint64_t offset, std::uint64_t bytes) {
+    return offset <= file_size && bytes <= file_size - offset;
+  };
+  const std::string truncated =
+      "the file is truncated or damaged (" + std::to_string(file_size) + " bytes)";
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) ||
+      !fits(eh.e_phoff, std::uint64_t{eh.e_phnum} * sizeof(Elf64_Phdr)))
+    return truncated + ": its program headers lie outside it";
+  if (eh.e_shnum != 0 && !fits(eh.e_shoff, std::uint64_t{eh.e_shnum} * eh.e_shentsize))
+    return truncated + ": its section headers lie outside it";
+  in.seekg(static_cast<std::streamoff>(eh.e_phoff));
+  for (int k = 0; k < eh.e_phnum; ++k) {
+    Elf64_Phdr ph{};
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph)) return truncated;
+    if ((ph.p_type == PT_LOAD || ph.p_type == PT_DYNAMIC) && !fits(ph.p_offset, ph.p_filesz))
+      return truncated + ": segment " + std::to_string(k) + " ends at byte " +
+             std::to_string(ph.p_offset + ph.p_filesz);
+  }
+  return "";
+}
+
 // dlopen handle owner: dlclose when the last Plugin copy of the library goes.
 std::shared_ptr<void> openLibrary(const std::string& found_path, std::string* error) {
   std::error_code ec;
   // An absolute path: a name without '/' would make dlopen search LD_LIBRARY_PATH instead.
   const std::string abs = fs::absolute(found_path, ec).string();
+  if (std::string defect = elfDefect(abs); !defect.empty()) {
+    *error = std::move(defect);
+    return nullptr;
+  }
   dlerror();
   void* handle = dlopen(abs.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
@@ -363,8 +405,10 @@ void PluginRegistry::addLibraries(const std::vector<std::string>& files, bool ex
     std::string error;
     std::shared_ptr<void> handle = openLibrary(file, &error);
     if (!handle)
-      throw InputError(SourceLocation{file, 0, 0}, "plugin library", "cannot be loaded: " + error,
-                       "a missing dependency or a library built for another system");
+      throw InputError(
+          SourceLocation{file, 0, 0}, "plugin library", "cannot be loaded: " + error,
+          "a missing dependency, a library built for another system or a damaged copy: "
+          "rebuild the library or copy it again");
     const ftb_plugin_entry_fn entry = findEntry(handle.get());
     if (!entry) {
       const std::string msg =

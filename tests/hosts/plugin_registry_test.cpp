@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "plugin_test_support.h"
 
@@ -191,6 +193,23 @@ TEST_CASE("a file dlopen cannot load is an error quoting dlerror", "[plugins]") 
   const std::string msg = inputErrorOf([&] { loaded({dir.string()}, nullptr, ""); });
   CHECK_THAT(msg, Contains(file.string()) && Contains("cannot be loaded") &&
                       Contains("invalid ELF header"));
+}
+
+TEST_CASE("a truncated plugin library is refused naming the file instead of crashing dlopen",
+          "[plugins]") {
+  // An interrupted copy: glibc would map segments past the end of the file and die with SIGBUS.
+  std::ifstream in(FTB_SPEED_PI_PLUGIN, std::ios::binary);
+  const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(whole.size() > 4000);
+  const fs::path dir = fs::path(FTB_TEST_PLUGIN_DIR) / "generated_truncated";
+  fs::create_directories(dir);
+  for (const std::size_t keep : {std::size_t{2000}, whole.size() / 2, whole.size() - 1}) {
+    const fs::path file = dir / "speed_pi.so";
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << whole.substr(0, keep);
+    const std::string msg = inputErrorOf([&] { loaded({dir.string()}, nullptr, ""); });
+    CHECK_THAT(msg, Contains(file.string()) && Contains("cannot be loaded") &&
+                        Contains("truncated or damaged"));
+  }
 }
 
 TEST_CASE("an ABI major mismatch is an error naming the file and both versions", "[plugins]") {
