@@ -17,9 +17,11 @@ const char* kSyntax =
     "use [NAME@]node=ID | at=X,Y,Z | bore=CX,CY,CZ:AX,AY,AZ:R[:tol=T][:span=A0,A1][:rbe2|:rbe3] "
     "| sphere=CX,CY,CZ:R[:rbe2|:rbe3]";
 
+// A SPEC comes from the command line (or a caller's text), not from a file.
 [[noreturn]] void fail(const std::string& subject, const std::string& spec,
                        const std::string& message) {
-  throw InputError(SourceLocation{}, subject + " '" + spec + "'", message, kSyntax);
+  throw InputError(SourceLocation{"command line", 0, 0}, subject + " '" + spec + "'", message,
+                   kSyntax);
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -117,7 +119,8 @@ SupernodeSpec SupernodeSpec::parse(const std::string& spec, const std::string& s
         out.limit_axial = true;
         out.axial_min = number(ab[0], "span", subject, spec);
         out.axial_max = number(ab[1], "span", subject, spec);
-        if (out.axial_min > out.axial_max) std::swap(out.axial_min, out.axial_max);
+        if (!(out.axial_min < out.axial_max))
+          fail(subject, spec, "span=A0,A1 needs A0 < A1 (axial coordinates along the axis)");
       } else {
         fail(subject, spec, "unknown field '" + f + "'");
       }
@@ -126,10 +129,12 @@ SupernodeSpec SupernodeSpec::parse(const std::string& spec, const std::string& s
   if (kind == "node") {
     out.kind = Kind::kNode;
     if (fields.size() != 1) fail(subject, spec, "node= takes one node id");
-    const double id = number(fields[0], "node id", subject, spec);
-    if (id < 1 || id != std::floor(id) || id > 1e15)
-      fail(subject, spec, "node id must be a positive integer");
-    out.node = static_cast<Id>(id);
+    // Digits only, as a GRID id is written: "1e3" or "12.0" are typos more often than ids.
+    const std::string& text = fields[0];
+    if (text.empty() || text.size() > 15 ||
+        text.find_first_not_of("0123456789") != std::string::npos || std::stoll(text) < 1)
+      fail(subject, spec, "node id must be a positive integer, got '" + text + "'");
+    out.node = static_cast<Id>(std::stoll(text));
   } else if (kind == "at") {
     out.kind = Kind::kNearestNode;
     if (fields.size() != 1) fail(subject, spec, "at= takes one point X,Y,Z");
@@ -193,8 +198,9 @@ std::vector<PlacedSupernode> placeSupernodes(FeModel& model,
     p.spec = specs[k];
     p.name = specs[k].name.empty() ? "S" + std::to_string(k + 1) : specs[k].name;
     const SupernodeSpec& s = p.spec;
-    const std::string subject = "supernode " + p.name;
-    const SourceLocation loc{"(" + s.str() + ")", 0, 0};
+    // The SPEC is placed in this mesh: its file is where the miss is, the SPEC says which one.
+    const std::string subject = "supernode " + p.name + " (" + s.str() + ")";
+    const SourceLocation loc{model.source_file, 0, 0};
     switch (s.kind) {
       case SupernodeSpec::Kind::kNode: {
         const auto it = model.nodes.find(s.node);

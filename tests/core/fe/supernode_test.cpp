@@ -61,10 +61,28 @@ TEST_CASE("supernode SPECs parse and print back", "[supernode]") {
 }
 
 TEST_CASE("malformed supernode SPECs are input errors that show the syntax", "[supernode]") {
-  for (const char* bad :
-       {"", "node", "node=abc", "node=-3", "node=1.5", "at=1,2", "at=1,2,x", "bore=0,0,0:0,0,0:5",
-        "bore=0,0,0:0,0,1", "bore=0,0,0:0,0,1:-1", "bore=0,0,0:0,0,1:5:tol=0",
-        "bore=0,0,0:0,0,1:5:rbe4", "sphere=0,0,0", "cube=1", "@node=1"}) {
+  for (const char* bad : {"",
+                          "node",
+                          "node=abc",
+                          "node=-3",
+                          "node=1.5",
+                          "at=1,2",
+                          "at=1,2,x",
+                          "bore=0,0,0:0,0,0:5",
+                          "bore=0,0,0:0,0,1",
+                          "bore=0,0,0:0,0,1:-1",
+                          "bore=0,0,0:0,0,1:5:tol=0",
+                          "bore=0,0,0:0,0,1:5:rbe4",
+                          "sphere=0,0,0",
+                          "cube=1",
+                          "@node=1",
+                          "node=1e3",
+                          "node=12.0",
+                          "node=+5",
+                          "node=0",
+                          "node=9999999999999999",
+                          "bore=0,0,0:0,0,1:5:span=2,1",
+                          "bore=0,0,0:0,0,1:5:span=1,1"}) {
     INFO(bad);
     try {
       SupernodeSpec::parse(bad);
@@ -126,7 +144,15 @@ TEST_CASE("node, nearest-node and sphere supernodes are placed; misses are input
   CHECK(p[2].name == "S3");
   // Errors: unknown node, a bore that misses, the same node twice.
   FeModel m2 = halfTube(0.0085, 0.0125, 0.016);
-  CHECK_THROWS_AS(placeSupernodes(m2, {SupernodeSpec::parse("node=999999")}), ftb::InputError);
+  try {
+    m2.source_file = "tube.bdf";
+    placeSupernodes(m2, {SupernodeSpec::parse("node=999999")});
+    FAIL("accepted");
+  } catch (const ftb::InputError& e) {
+    // The mesh file is where the node is missing; the subject says which SPEC missed.
+    CHECK(e.where().file == "tube.bdf");
+    CHECK(e.subject() == "supernode S1 (node=999999)");
+  }
   try {
     placeSupernodes(m2, {SupernodeSpec::parse("bore=0,0,0:0,0,1:0.02")});
     FAIL("accepted");
