@@ -20,19 +20,24 @@ extern "C" void onStopSignal(int) {
   BenchRun::requestStop();
 }
 
-// OUTDIR is created when the run starts; a file in its place (OUTDIR itself or a parent) is bad
-// input to refuse now, with exit 2, not a filesystem error after the model is built.
-void checkOutputFolder(const std::string& output_dir) {
+// An OUTDIR that cannot be made (a file in its place or a parent's, no permission, a read-only
+// or virtual file system) is bad input to refuse with exit 2 before the run, not a filesystem
+// error once it has started: making the folder is the only reliable test.
+void makeOutputFolder(const std::string& output_dir) {
   std::error_code ec;
   for (std::filesystem::path p = output_dir; !p.empty(); p = p.parent_path()) {
     if (std::filesystem::exists(p, ec)) {
       if (!std::filesystem::is_directory(p, ec))
         throw UsageError{"-o: '" + p.string() + "' is a file, so the output folder '" + output_dir +
                          "' cannot be made; give another OUTDIR"};
-      return;
+      break;
     }
-    if (p == p.parent_path()) return;
+    if (p == p.parent_path()) break;
   }
+  std::filesystem::create_directories(output_dir, ec);
+  if (ec)
+    throw UsageError{"-o: the output folder '" + output_dir + "' cannot be made (" + ec.message() +
+                     "); give another OUTDIR"};
 }
 
 }  // namespace
@@ -72,12 +77,12 @@ int runRun(const Args& args) {
 
   RunOptions options;
   options.output_dir = cli.value("-o", "results/" + std::filesystem::path(path).stem().string());
-  checkOutputFolder(options.output_dir);
   options.end_time = end_time;
   const bool quiet = cli.has("--quiet");
   options.progress = !quiet && isatty(STDERR_FILENO);
 
   BenchRun bench(scenario, bindings, options);  // bad input throws here, before any file
+  makeOutputFolder(options.output_dir);
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   const int code = bench.run();

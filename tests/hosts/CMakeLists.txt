@@ -40,6 +40,13 @@ set_tests_properties(ftb_check.valid_scenario_exits_0_with_one_summary_line
                      ftb_check.bad_scenario_exits_2_with_one_error_line
                      PROPERTIES LABELS unit)
 
+# `ftb run` refuses an OUTDIR it cannot make, before the run (run_cli_test.cmake).
+add_test(NAME ftb_run.unmakeable_output_folder_exits_2_with_one_line
+         COMMAND ${CMAKE_COMMAND} -DFTB=$<TARGET_FILE:ftb> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/slider_crank/rigid.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.cmake)
+set_tests_properties(ftb_run.unmakeable_output_folder_exits_2_with_one_line PROPERTIES LABELS unit)
+
 # `ftb plugins` as a user runs it (plugins_cli_test.cmake): listing, JSON, loading errors.
 set(FTB_PLUGINS_CLI -DFTB=$<TARGET_FILE:ftb> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins_cli_test.cmake)
 add_test(NAME ftb_plugins.lists_parameters_and_ports
