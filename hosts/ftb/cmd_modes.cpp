@@ -8,7 +8,9 @@
 // exactly {"frequencies_hz": [...], "dofs": N, "wall_s": T} (N: the DOFs of the solved system,
 // after constraints; T: wall time of the whole command). Bad input → InputError → exit 2.
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -73,12 +75,23 @@ int runModes(const Args& args) {
     throw InputError(SourceLocation{mesh, 0, 0}, "MAT1 RHO",
                      "the part has no mass, so it has no eigenfrequencies",
                      "give RHO on the MAT1 cards (or CONM2 masses)");
-  int nev = wanted;
-  if (nev >= n) {
-    nev = n - 1;
-    spdlog::warn("{}: only {} free DOFs: computing {} modes instead of {}", mesh, n, nev, wanted);
-  }
+  const int nev = std::min(wanted, n - 1);
 
+  // Lanczos keeps about 2·nev + 1 basis vectors of n values and a dense projected problem of
+  // that order: refuse a request this machine cannot hold before spending the factorisation on
+  // it (out of memory would end the run without a word on what to change).
+  const double basis_bytes = 8.0 * (2.0 * nev + 1.0) * (n + 2.0 * nev + 1.0);
+  const double physical_bytes =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (physical_bytes > 0.0 && basis_bytes > 0.5 * physical_bytes)
+    throw UsageError{"--modes " + std::to_string(wanted) + ": " + std::to_string(nev) +
+                     " modes of " + std::to_string(n) + " DOFs need about " +
+                     std::to_string(static_cast<long long>(basis_bytes / 1e9)) +
+                     " GB for the Lanczos basis, more than half of this machine's memory; ask "
+                     "for fewer modes"};
+
+  if (nev < wanted)
+    spdlog::warn("{}: only {} free DOFs: computing {} modes instead of {}", mesh, n, nev, wanted);
   t0 = Clock::now();
   GeneralizedEigenSolver solver(assembly.freeStiffness(), assembly.freeMass());
   const EigenResult result = solver.lowest(nev);
