@@ -33,3 +33,33 @@ add_test(NAME plugin_api.template_builds_out_of_tree
                  -DAPI=${PROJECT_SOURCE_DIR}/plugin_api -DC_COMPILER=${CMAKE_C_COMPILER}
                  -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_template.cmake)
 set_tests_properties(plugin_api.template_builds_out_of_tree PROPERTIES LABELS unit)
+
+# 4. The SDK (sdk_install_test.cmake): `cmake --install` of this build tree into a fresh prefix,
+#    the package `ftb` and the template built with find_package(ftb) from there, and the
+#    INSTALLED ftb listing and running it; the fixture ftb_sdk removes the prefix afterwards.
+set(FTB_SDK_TEST -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sdk -DBINDIR=${CMAKE_INSTALL_BINDIR}
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+                 -DPLUGIN_SUBDIR=${FTB_PLUGIN_SUBDIR})
+set(FTB_SDK_SCRIPT -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_install_test.cmake)
+add_test(NAME plugin_api.sdk_installs_to_a_prefix
+         COMMAND ${CMAKE_COMMAND} -DSTEP=install ${FTB_SDK_TEST} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} ${FTB_SDK_SCRIPT})
+add_test(NAME plugin_api.sdk_template_builds_with_find_package
+         COMMAND ${CMAKE_COMMAND} -DSTEP=template ${FTB_SDK_TEST}
+                 -DTEMPLATE=${PROJECT_SOURCE_DIR}/examples/plugin_template
+                 -DVERSION=${PROJECT_VERSION}
+                 -DC_COMPILER=${CMAKE_C_COMPILER} -DNM=${CMAKE_NM} ${FTB_SDK_SCRIPT})
+add_test(NAME plugin_api.sdk_installed_ftb_lists_and_runs_the_template
+         COMMAND ${CMAKE_COMMAND} -DSTEP=run ${FTB_SDK_TEST}
+                 -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/sdk_flywheel.yaml ${FTB_SDK_SCRIPT})
+add_test(NAME plugin_api.sdk_cleanup COMMAND ${CMAKE_COMMAND} -DSTEP=cleanup ${FTB_SDK_TEST}
+                                             ${FTB_SDK_SCRIPT})
+set_tests_properties(plugin_api.sdk_installs_to_a_prefix PROPERTIES FIXTURES_SETUP ftb_sdk)
+set_tests_properties(plugin_api.sdk_template_builds_with_find_package PROPERTIES
+                     FIXTURES_REQUIRED ftb_sdk FIXTURES_SETUP ftb_sdk_template)
+set_tests_properties(plugin_api.sdk_installed_ftb_lists_and_runs_the_template PROPERTIES
+                     FIXTURES_REQUIRED "ftb_sdk;ftb_sdk_template")
+set_tests_properties(plugin_api.sdk_cleanup PROPERTIES FIXTURES_CLEANUP ftb_sdk)
+set_tests_properties(plugin_api.sdk_installs_to_a_prefix plugin_api.sdk_template_builds_with_find_package
+                     plugin_api.sdk_installed_ftb_lists_and_runs_the_template plugin_api.sdk_cleanup
+                     PROPERTIES LABELS unit)
