@@ -26,12 +26,17 @@ PointToPointForce::PointToPointForce(std::string name, Body& body_i, const Vec3&
   mj_.resize(body_j.dofCount());
   KJ_[0].setZero(3, body_i.dofCount());
   KJ_[1].setZero(3, body_j.dofCount());
-  FTB_DEMAND(!actuator || !actuator->sensitivityJoint(),
-             "point-to-point actuators take no joint sensitivities (not needed yet)");
+  Jn_[0].setZero(body_i.dofCount());
+  Jn_[1].setZero(body_j.dofCount());
 }
 
 std::vector<const Body*> PointToPointForce::coupledBodies() const {
-  return {bi_, bj_};
+  std::vector<const Body*> b = {bi_, bj_};
+  if (const Joint* s = actuator_ ? actuator_->sensitivityJoint() : nullptr) {
+    b.push_back(&s->bodyI());
+    b.push_back(&s->bodyJ());
+  }
+  return b;
 }
 
 void PointToPointForce::update(double /*t*/) {
@@ -73,6 +78,31 @@ void PointToPointForce::addTangent(double c_u, double c_z, MatRef S) const {
       const double sign = r == c ? 1.0 : -1.0;
       S.block(b[r]->dofOffset(), b[c]->dofOffset(), b[r]->dofCount(), b[c]->dofCount()).noalias() +=
           sign * m[r]->Jp.transpose() * KJ_[c];
+    }
+  }
+  addActuatorSensitivity(c_u, c_z, S);
+}
+
+void PointToPointForce::addActuatorSensitivity(double c_u, double c_z, MatRef S) const {
+  // The actuator's magnitude depends on the coordinate s and rate ṡ of a joint (a gas force on
+  // the crank angle): f_i = −F_act Jp_iᵀ n, f_j = +F_act Jp_jᵀ n, so −∂f/∂z gets
+  // ±(c_z ∂F_act/∂s + c_u ∂F_act/∂ṡ) Jpᵀ n g_s, with g_s the joint coordinate's gradient.
+  const Joint* sj = actuator_ ? actuator_->sensitivityJoint() : nullptr;
+  if (!sj) return;
+  const double w = c_z * actuator_->dValueDCoordinate() + c_u * actuator_->dValueDRate();
+  if (w == 0.0) return;
+  const Body* rows[2] = {bi_, bj_};
+  const MarkerKinematics* m[2] = {&mi_, &mj_};
+  const Body* cols[2] = {&sj->bodyI(), &sj->bodyJ()};
+  const Eigen::RowVectorXd* g[2] = {&sj->coordinateGradientI(), &sj->coordinateGradientJ()};
+  for (int r = 0; r < 2; ++r) {
+    if (rows[r]->dofCount() == 0) continue;
+    Jn_[r].noalias() = m[r]->Jp.transpose() * n_;
+    const double sign = r == 0 ? 1.0 : -1.0;
+    for (int c = 0; c < 2; ++c) {
+      if (cols[c]->dofCount() == 0) continue;
+      S.block(rows[r]->dofOffset(), cols[c]->dofOffset(), rows[r]->dofCount(), cols[c]->dofCount())
+          .noalias() += (sign * w) * Jn_[r] * *g[c];
     }
   }
 }

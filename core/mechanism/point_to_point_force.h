@@ -4,7 +4,8 @@
 //   F = k (L − L₀) + c L̇ − F_act,
 // (F_act from a ScalarSource, positive pushing the points apart) acts on body i as +F n at p_i
 // and on body j as −F n at p_j. Tangent: the point stiffness k n nᵀ + (F/L)(I − n nᵀ), the
-// damping c n nᵀ and the actuator's declared sensitivity; the variation of the moment arms is
+// damping c n nᵀ and the actuator's declared sensitivity to a joint's coordinate and rate
+// (along n, through the joint coordinate's gradient); the variation of the moment arms is
 // neglected (it is O(F) against the O(m/h²) inertia term of the Newton matrix). The points may
 // coincide only for a zero-length spring (L₀ = 0, no actuator): its force F n = k d (plus damping)
 // needs no direction, and its stiffness at L = 0 is the limit k I.
@@ -39,7 +40,10 @@ class PointToPointForce final : public ForceElement {
   double k_, c_, L0_;
   const ScalarSource* actuator_;
   MarkerKinematics mi_, mj_;
+  void addActuatorSensitivity(double c_u, double c_z, MatRef S) const;
+
   mutable Eigen::Matrix<double, 3, Eigen::Dynamic> KJ_[2];  ///< addTangent scratch: Kp Jp
+  mutable Eigen::VectorXd Jn_[2];                           ///< addTangent scratch: Jpᵀ n
   Vec3 n_ = Vec3::UnitX();
   double L_ = 0.0, Ldot_ = 0.0, F_ = 0.0;
 };

@@ -12,6 +12,7 @@
 #include "mechanism/mechanism.h"
 #include "mechanism/point_to_point_force.h"
 #include "solver/dynamic_solver.h"
+#include "speed_controller.h"
 
 using namespace ftb;
 
@@ -100,4 +101,67 @@ TEST_CASE(
                                                        << " passes through the anchor");
   CHECK(sign_changes >= 6);  // 3.2 periods: through L = 0 twice a period
   CHECK(worst <= kDiscreteTolerance * amplitude);
+}
+
+namespace {
+
+// A slider on a rail along x pushed from a ground point behind it by an actuator whose
+// magnitude −k (ṡ − ṡ_set) depends on the RAIL's rate (a force driven by another joint's
+// state, like a gas force by the crank angle). m v̇ = −k (v − v_set): the trapezoidal rule's
+// discrete solution is e_{n+1} = e_n (1 − a/2)/(1 + a/2), a = k h / m.
+struct SliderRun {
+  double worst_discrete = 0.0;
+  mbs::SolverStatistics stats;
+};
+
+SliderRun pushSlider(double a, int steps, bool declare_partial) {
+  const double v0 = 2.0, v_set = 0.5, gain = a * kMass / kStep;
+  mbs::Mechanism mech;
+  const Vec3 p0 = Vec3::Zero();
+  mbs::RigidBody& slider =
+      mech.addRigidBody("slider", kMass, p0, Vec3(1e-3, 1e-3, 1e-3).asDiagonal());
+  mbs::Joint& rail =
+      mech.addJoint("rail", mbs::JointType::kPrismatic, slider, mech.ground(), p0, Vec3::UnitX());
+  test::SpeedController controller(rail, gain, v_set, declare_partial);
+  mech.addForce(std::make_unique<mbs::PointToPointForce>(
+      "pusher", slider, p0, mech.ground(), Vec3(-1.0, 0.0, 0.0), 0.0, 0.0, -1.0, &controller));
+  mbs::SolverSettings settings;
+  settings.integrator = mbs::IntegratorParams::newmark();
+  mbs::DynamicSolver solver(mech, settings);
+  solver.requestInitialRate(rail, v0);
+  REQUIRE(solver.initialize(0.0));
+  SliderRun r;
+  double e = v0 - v_set;
+  const double factor = (1.0 - 0.5 * a) / (1.0 + 0.5 * a);
+  for (int n = 1; n <= steps; ++n) {
+    REQUIRE(solver.advance(kStep));
+    e *= factor;
+    r.worst_discrete = std::max(r.worst_discrete, std::abs(rail.rate() - v_set - e) / (v0 - v_set));
+  }
+  r.stats = solver.statistics();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "An actuator between two points driven by a joint's rate follows the trapezoidal rule's "
+    "discrete solution, and declaring its partial saves Newton iterations",
+    "[point_to_point_force]") {
+  // Linear problem: with the partial the Newton matrix is exact and every step converges in one
+  // correction; hidden, the iteration still converges to the same solution, but only to the
+  // Newton tolerances (1e-8 of the step's increment, accumulated over the run): 1e-6.
+  constexpr double kSameSolution = 1e-6;
+  for (double a : {0.05, 0.5}) {
+    const int steps = 100;
+    const SliderRun with = pushSlider(a, steps, true);
+    const SliderRun without = pushSlider(a, steps, false);
+    INFO("k h / m = " << a << ": iterations with the partial " << with.stats.iterations
+                      << ", hidden " << without.stats.iterations << "; deviations "
+                      << with.worst_discrete << " and " << without.worst_discrete);
+    CHECK(with.worst_discrete <= kDiscreteTolerance);
+    CHECK(without.worst_discrete <= kSameSolution);
+    CHECK(with.stats.iterations < without.stats.iterations);
+    CHECK(with.stats.iterations <= steps + 1);
+  }
 }
