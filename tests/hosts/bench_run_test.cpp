@@ -9,11 +9,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench_test_support.h"
 #include "plugin_binding.h"
 #include "plugin_registry.h"
 #include "scenario_loader.h"
 
 using namespace ftb::host;
+using ftb::host::test::freshOutDir;
+using ftb::host::test::readCsv;
+using ftb::host::test::Table;
 namespace fs = std::filesystem;
 
 namespace {
@@ -21,35 +25,6 @@ namespace {
 // Signals are written with shortest round-trip formatting: they compare to the closed form at
 // double precision up to the arithmetic of the kernel.
 constexpr double kSignalTolerance = 1e-9;
-
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  size_t column(const std::string& name) const {
-    for (size_t k = 0; k < header.size(); ++k)
-      if (header[k].rfind(name + "[", 0) == 0) return k;
-    FAIL("no column " << name);
-    return 0;
-  }
-};
-
-Table readCsv(const fs::path& path) {
-  Table t;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');)
-    t.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');)
-      row.push_back(std::stod(cell));
-    t.rows.push_back(row);
-  }
-  return t;
-}
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path);
@@ -59,10 +34,7 @@ std::string readFile(const fs::path& path) {
 }
 
 fs::path outDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("ftb_bench_run_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  return d;
+  return freshOutDir("ftb_bench_run_test", name);
 }
 
 struct Bench {

@@ -16,7 +16,8 @@ add_test(NAME plugin_api.header_compiles_alone_as_cxx17
 set_tests_properties(plugin_api.header_compiles_alone_as_cxx17 PROPERTIES LABELS unit)
 
 # 2. Plugin libraries export ftb_plugin_entry and nothing else (hidden visibility works).
-foreach(lib speed_pi dahl_friction)
+get_property(FTB_SHIPPED_PLUGINS GLOBAL PROPERTY FTB_SHIPPED_PLUGIN_TARGETS)
+foreach(lib ${FTB_SHIPPED_PLUGINS} dahl_friction)
   if(TARGET ${lib})
     add_test(NAME plugin_api.${lib}_exports_only_the_entry_symbol
              COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIBRARY=$<TARGET_FILE:${lib}>

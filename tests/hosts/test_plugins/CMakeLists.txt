@@ -1,7 +1,7 @@
 # Plugin libraries for the loader tests, each case in its own folder under
 # ${FTB_TEST_PLUGIN_DIR}/<case>/ (never the shipped plugin folder). Built like real plugins:
 # C99, only against plugin_api, hidden visibility, no "lib" prefix.
-set(FTB_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins)
+set(FTB_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/test_plugins)
 set(FTB_TEST_PLUGIN_DIR ${FTB_TEST_PLUGIN_DIR} PARENT_SCOPE)
 set(FTB_TEST_PLUGIN_TARGETS "")
 

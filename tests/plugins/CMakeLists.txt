@@ -1,0 +1,26 @@
+# Tests of the shipped plugins (plugins/): one executable, ftb_plugin_tests (one source per
+# line). They load each plugin's .so from the build tree's plugin folder through the host's
+# loader, exactly as `ftb run` does, and check its math against closed forms or a second
+# implementation.
+set(FTB_PLUGIN_TEST_SOURCES
+  shipped_plugins_test.cpp
+  cylinder_pressure_test.cpp
+  fired_slider_crank_test.cpp
+)
+# TRANSITIONAL (removed before the issue closes): skip sources not written yet.
+set(FTB_PLUGIN_TEST_EXISTING)
+foreach(src ${FTB_PLUGIN_TEST_SOURCES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND FTB_PLUGIN_TEST_EXISTING ${src})
+  endif()
+endforeach()
+add_executable(ftb_plugin_tests ${FTB_PLUGIN_TEST_EXISTING})
+target_include_directories(ftb_plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hosts)
+target_link_libraries(ftb_plugin_tests PRIVATE ftb_host ftb_catch_main ftb::warnings)
+get_property(FTB_SHIPPED_PLUGINS GLOBAL PROPERTY FTB_SHIPPED_PLUGIN_TARGETS)
+target_compile_definitions(ftb_plugin_tests PRIVATE
+  FTB_SHIPPED_PLUGIN_DIR="${FTB_PLUGIN_OUTPUT_DIR}"
+  FTB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/test_plugins"
+  FTB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(ftb_plugin_tests ${FTB_SHIPPED_PLUGINS})
+ftb_add_catch_tests(ftb_plugin_tests)
