@@ -11,3 +11,4 @@ endfunction()
 
 ftb_example_test(slider_crank_rigid slider_crank/rigid.yaml 0.05)
 ftb_example_test(slider_crank_free slider_crank/free.yaml 0.05)
+ftb_example_test(slider_crank_fired slider_crank/fired.yaml 0.02)
