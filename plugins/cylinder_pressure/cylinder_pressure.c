@@ -39,7 +39,7 @@
  * takes effect from the next cycle on, never in mid-combustion (paper: "P3 is set to the
  * compression pressure in the next engine cycle"), and the switch happens where g3^n is ~1e-9,
  * so the force stays continuous. The cycle the run starts in takes the ignition input of its
- * first step. With latch_ignition = 0 the input acts at once.
+ * first step. With latch_ignition false the input acts at once.
  * Input `enable` (0/1): below 0.5 no pressure and no force (e.g. before the engine is started).
  *
  * Partials (used in the Newton matrix): dF/d crank angle = A dp/dtheta (the cycle angle moves
@@ -115,8 +115,8 @@ static const ftb_param_desc_t cp_params[P_COUNT] = {
      .doc = "[c0, c1, c2, c3] of N3 = c0 + c1*rpm + c2*rpm^2 + c3*rpm^3 (rpm in r/min), the "
             "speed factor on P3; missing trailing terms are 0. N3 < 0 is taken as 0."},
     PS_BOOL("latch_ignition", 1,
-            "1: the ignition input decides once per cycle, at 180 deg (start of compression); "
-            "0: it acts at once."),
+            "true: the ignition input decides once per cycle, at 180 deg (start of "
+            "compression); false: it acts at once."),
 };
 
 static const ftb_port_desc_t cp_inputs[IN_COUNT] = {
