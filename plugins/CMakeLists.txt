@@ -18,3 +18,7 @@ endfunction()
 
 add_subdirectory(speed_pi)
 add_subdirectory(cylinder_pressure)
+add_subdirectory(rev_limiter)
+add_subdirectory(ramp_limiter)
+add_subdirectory(switch)
+add_subdirectory(gain_sum)

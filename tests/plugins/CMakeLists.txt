@@ -4,6 +4,9 @@
 # implementation.
 set(FTB_PLUGIN_TEST_SOURCES
   shipped_plugins_test.cpp
+  pid_test.cpp
+  filter_test.cpp
+  transfer_function_test.cpp
   cylinder_pressure_test.cpp
   fired_slider_crank_test.cpp
 )
