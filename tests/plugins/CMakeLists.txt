@@ -9,6 +9,10 @@ set(FTB_PLUGIN_TEST_SOURCES
   transfer_function_test.cpp
   cylinder_pressure_test.cpp
   fired_slider_crank_test.cpp
+  rev_limiter_test.cpp
+  ramp_limiter_test.cpp
+  switch_test.cpp
+  gain_sum_test.cpp
 )
 # TRANSITIONAL (removed before the issue closes): skip sources not written yet.
 set(FTB_PLUGIN_TEST_EXISTING)
