@@ -5,7 +5,7 @@
  * 2nd ed., 2021, §2.2, block diagrams):
  *
  *   v = offset + sum_{k=1..4} g_k * in_k + speed_gain * omega
- *   y = clamp(v, min_output, max_output)
+ *   y = clamp(v, output_min, output_max)
  *
  * with omega the crank speed of the step context. `gains` lists g_1..g_m (1 <= m <= 4); the
  * inputs past the end of the list take gain 1, so the default is a plain sum and unwired inputs
@@ -20,7 +20,7 @@
 
 #include "plugin_support.h"
 
-enum { P_GAINS, P_OFFSET, P_SPEED_GAIN, P_MIN_OUTPUT, P_MAX_OUTPUT, P_COUNT };
+enum { P_GAINS, P_OFFSET, P_SPEED_GAIN, P_OUTPUT_MIN, P_OUTPUT_MAX, P_COUNT };
 enum { IN_1, IN_2, IN_3, IN_4, IN_COUNT };
 enum { OUT_OUTPUT, OUT_COUNT };
 
@@ -45,11 +45,11 @@ static const ftb_param_desc_t gain_sum_params[P_COUNT] = {
         "speed_gain", "signal/(rad/s)", 0.0,
         "Gain of the crank speed term speed_gain*omega (e.g. -c for a viscous friction torque "
         "-c*omega in N*m/(rad/s)); its derivative goes to the Newton matrix."),
-    [P_MIN_OUTPUT] = PS_NUMBER("min_output", "signal", -1e30,
+    [P_OUTPUT_MIN] = PS_NUMBER("output_min", "signal", -1e30,
                                "Lower limit of the output (default -1e30: no limit)."),
-    [P_MAX_OUTPUT] = PS_NUMBER("max_output", "signal", 1e30,
+    [P_OUTPUT_MAX] = PS_NUMBER("output_max", "signal", 1e30,
                                "Upper limit of the output (default 1e30: no limit); must be >= "
-                               "min_output."),
+                               "output_min."),
 };
 
 static const ftb_port_desc_t gain_sum_inputs[IN_COUNT] = {
@@ -67,7 +67,7 @@ static const ftb_port_desc_t gain_sum_outputs[OUT_COUNT] = {
 
 typedef struct gain_sum {
   double gains[IN_COUNT];
-  double offset, speed_gain, min_output, max_output;
+  double offset, speed_gain, output_min, output_max;
 } gain_sum_t;
 
 static ftb_status_t gain_sum_create(const ftb_plugin_t* plugin, const ftb_host_t* host,
@@ -75,9 +75,9 @@ static ftb_status_t gain_sum_create(const ftb_plugin_t* plugin, const ftb_host_t
   gain_sum_t* s;
   uint32_t k;
   (void)plugin;
-  if (!(params[P_MIN_OUTPUT].as.number <= params[P_MAX_OUTPUT].as.number)) {
-    ps_set_errorf(host, "min_output (%g) must not be larger than max_output (%g)",
-                  params[P_MIN_OUTPUT].as.number, params[P_MAX_OUTPUT].as.number);
+  if (!(params[P_OUTPUT_MIN].as.number <= params[P_OUTPUT_MAX].as.number)) {
+    ps_set_errorf(host, "output_min (%g) must not be larger than output_max (%g)",
+                  params[P_OUTPUT_MIN].as.number, params[P_OUTPUT_MAX].as.number);
     return FTB_STATUS_INVALID_PARAMETER;
   }
   s = (gain_sum_t*)calloc(1, sizeof *s);
@@ -89,8 +89,8 @@ static ftb_status_t gain_sum_create(const ftb_plugin_t* plugin, const ftb_host_t
     s->gains[k] = k < params[P_GAINS].count ? params[P_GAINS].as.list[k] : 1.0;
   s->offset = params[P_OFFSET].as.number;
   s->speed_gain = params[P_SPEED_GAIN].as.number;
-  s->min_output = params[P_MIN_OUTPUT].as.number;
-  s->max_output = params[P_MAX_OUTPUT].as.number;
+  s->output_min = params[P_OUTPUT_MIN].as.number;
+  s->output_max = params[P_OUTPUT_MAX].as.number;
   *out = (ftb_instance_t*)s;
   return FTB_STATUS_OK;
 }
@@ -106,9 +106,9 @@ static ftb_status_t gain_sum_evaluate(ftb_instance_t* instance, const ftb_contex
   int k;
   for (k = 0; k < IN_COUNT; ++k)
     v += s->gains[k] * ctx->inputs[k];
-  outputs[OUT_OUTPUT] = ps_clamp(v, s->min_output, s->max_output);
+  outputs[OUT_OUTPUT] = ps_clamp(v, s->output_min, s->output_max);
   /* At a limit the output no longer moves with the speed. */
-  if (partials && v > s->min_output && v < s->max_output)
+  if (partials && v > s->output_min && v < s->output_max)
     partials->d_dcrank_speed[OUT_OUTPUT] = s->speed_gain;
   return FTB_STATUS_OK;
 }

@@ -2,19 +2,19 @@
  * ftb.ramp_limiter — rate limiter (slew-rate limiter) of a signal (shipped plugin, C99).
  *
  * The output y follows the input u with its rate of change bounded, -falling_rate <= dy/dt <=
- * rising_rate, and optionally its value bounded to [min_output, max_output]: the discrete
+ * rising_rate, and optionally its value bounded to [output_min, output_max]: the discrete
  * rate limiter of Simulink's "Rate Limiter" block and of Astrom & Hagglund, "Advanced PID
  * Control", ISA 2006, §3.5 (setpoint rate limiting). Per step n -> n+1 of size h, with u at the
  * end of the step:
  *
  *   y_{n+1} = clamp(y_n + clamp(u_{n+1} - y_n, -falling_rate*h, +rising_rate*h),
- *                   min_output, max_output)
+ *                   output_min, output_max)
  *
  * so a step in u becomes a ramp of slope rising_rate (falling_rate) that reaches u exactly,
  * whatever the step sizes: after t seconds y = y_0 + rising_rate*t until it meets u.
  *
  * Start (y_0): with `start_at_input` (default) the output starts at the input: before the first
- * commit the output is clamp(u, min_output, max_output), and the first commit takes y_0 = u of
+ * commit the output is clamp(u, output_min, output_max), and the first commit takes y_0 = u of
  * that step (the host never commits t0), so a signal that is already there does not ramp up
  * from 0. With start_at_input false, y_0 = `initial` and the output ramps from there (at t0,
  * with h = 0, the output is clamp(initial)).
@@ -31,8 +31,8 @@
 enum {
   P_RISING_RATE,
   P_FALLING_RATE,
-  P_MIN_OUTPUT,
-  P_MAX_OUTPUT,
+  P_OUTPUT_MIN,
+  P_OUTPUT_MAX,
   P_START_AT_INPUT,
   P_INITIAL,
   P_COUNT
@@ -48,11 +48,11 @@ static const ftb_param_desc_t ramp_limiter_params[P_COUNT] = {
         "falling_rate", "signal/s", 0.0,
         "Largest rate of decrease of the output (a positive number), in the input's SI unit "
         "per second; > 0."),
-    [P_MIN_OUTPUT] = PS_NUMBER("min_output", "signal", -1e30,
+    [P_OUTPUT_MIN] = PS_NUMBER("output_min", "signal", -1e30,
                                "Lower limit of the output (default -1e30: no limit)."),
-    [P_MAX_OUTPUT] = PS_NUMBER("max_output", "signal", 1e30,
+    [P_OUTPUT_MAX] = PS_NUMBER("output_max", "signal", 1e30,
                                "Upper limit of the output (default 1e30: no limit); must be >= "
-                               "min_output."),
+                               "output_min."),
     [P_START_AT_INPUT] = PS_BOOL(
         "start_at_input", 1,
         "true: the output starts at the input's first value (no ramp at the start); false: it "
@@ -73,7 +73,7 @@ static const ftb_port_desc_t ramp_limiter_outputs[OUT_COUNT] = {
 
 typedef struct ramp_limiter {
   double rising_rate, falling_rate; /* > 0 [signal/s] */
-  double min_output, max_output;
+  double output_min, output_max;
   double output; /* the committed y_n (valid when primed) */
   int primed;    /* 0 until y_0 is known: at create without start_at_input, else first commit */
 } ramp_limiter_t;
@@ -92,9 +92,9 @@ static ftb_status_t ramp_limiter_create(const ftb_plugin_t* plugin, const ftb_ho
                     "0 would never let the output fall)");
     return FTB_STATUS_INVALID_PARAMETER;
   }
-  if (!(params[P_MIN_OUTPUT].as.number <= params[P_MAX_OUTPUT].as.number)) {
-    ps_set_errorf(host, "min_output (%g) must not be larger than max_output (%g)",
-                  params[P_MIN_OUTPUT].as.number, params[P_MAX_OUTPUT].as.number);
+  if (!(params[P_OUTPUT_MIN].as.number <= params[P_OUTPUT_MAX].as.number)) {
+    ps_set_errorf(host, "output_min (%g) must not be larger than output_max (%g)",
+                  params[P_OUTPUT_MIN].as.number, params[P_OUTPUT_MAX].as.number);
     return FTB_STATUS_INVALID_PARAMETER;
   }
   s = (ramp_limiter_t*)calloc(1, sizeof *s);
@@ -104,10 +104,10 @@ static ftb_status_t ramp_limiter_create(const ftb_plugin_t* plugin, const ftb_ho
   }
   s->rising_rate = params[P_RISING_RATE].as.number;
   s->falling_rate = params[P_FALLING_RATE].as.number;
-  s->min_output = params[P_MIN_OUTPUT].as.number;
-  s->max_output = params[P_MAX_OUTPUT].as.number;
+  s->output_min = params[P_OUTPUT_MIN].as.number;
+  s->output_max = params[P_OUTPUT_MAX].as.number;
   s->primed = !params[P_START_AT_INPUT].as.boolean;
-  s->output = s->primed ? ps_clamp(params[P_INITIAL].as.number, s->min_output, s->max_output) : 0.0;
+  s->output = s->primed ? ps_clamp(params[P_INITIAL].as.number, s->output_min, s->output_max) : 0.0;
   *out = (ftb_instance_t*)s;
   return FTB_STATUS_OK;
 }
@@ -121,7 +121,7 @@ static double next_output(const ramp_limiter_t* s, double u, double h) {
   /* Not primed yet (start_at_input): y_n is the input itself, so the step does not ramp. */
   const double y_n = s->primed ? s->output : u;
   const double step = ps_clamp(u - y_n, -s->falling_rate * h, s->rising_rate * h);
-  return ps_clamp(y_n + step, s->min_output, s->max_output);
+  return ps_clamp(y_n + step, s->output_min, s->output_max);
 }
 
 static ftb_status_t ramp_limiter_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,

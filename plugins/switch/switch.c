@@ -56,7 +56,7 @@ static const ftb_param_desc_t switch_params[P_COUNT] = {
     [P_HYSTERESIS] = PS_NUMBER_MIN(
         "hysteresis", "signal", 0.0, 0.0,
         "greater/less: width of the band in which the output holds: greater turns off below "
-        "T - hysteresis, less turns off above T + hysteresis. In a's SI unit, >= 0."),
+        "b + threshold - hysteresis, less above b + threshold + hysteresis; in a's SI unit."),
     [P_INITIAL] =
         PS_BOOL("initial", 0, "greater/less: the output before the first committed step."),
 };

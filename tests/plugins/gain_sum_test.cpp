@@ -72,8 +72,8 @@ TEST_CASE("The gain sum speed partial matches a central difference and vanishes 
   // A viscous friction torque -c*omega with c = 0.02 N*m*s/rad, limited to [-20, 5] N*m.
   PluginInstance friction = make(gainSum(), {{"gains", "[0, 0, 0, 0]"},
                                              {"speed_gain", "-0.02"},
-                                             {"min_output", "-20"},
-                                             {"max_output", "5"}});
+                                             {"output_min", "-20"},
+                                             {"output_max", "5"}});
   // The output is affine in omega between the limits, so the central difference is exact up
   // to rounding of y ~ 20 over 2*d = 2: 1e-13 absolute is ample.
   constexpr double kFdTol = 1e-13;
@@ -110,8 +110,8 @@ TEST_CASE(
     "The gain sum refuses crossed output limits and a gains list of the wrong length, "
     "naming them",
     "[gain_sum]") {
-  CHECK_THAT(refusalOf(gainSum(), {{"min_output", "1"}, {"max_output", "0"}}),
-             Contains("min_output") && Contains("max_output"));
+  CHECK_THAT(refusalOf(gainSum(), {{"output_min", "1"}, {"output_max", "0"}}),
+             Contains("output_min") && Contains("output_max"));
   CHECK_THAT(refusalOf(gainSum(), {{"gains", "[1, 2, 3, 4, 5]"}}), Contains("gains"));
   CHECK_THAT(refusalOf(gainSum(), {{"gains", "[]"}}), Contains("gains"));
 }

@@ -101,13 +101,13 @@ TEST_CASE("The ramp limiter starts at the input unless told to start at initial"
 
 TEST_CASE("The ramp limiter output stays within its limits and leaves a limit without windup",
           "[ramp_limiter]") {
-  // Input 10 with max_output 5, from 0 at 10/s: y = min(10 t, 5). Then input -10 at t_d: the
+  // Input 10 with output_max 5, from 0 at 10/s: y = min(10 t, 5). Then input -10 at t_d: the
   // output falls from 5 at once (it holds no value beyond the limit), y = 5 - 10 (t - t_d)
-  // down to min_output = -1.
+  // down to output_min = -1.
   PluginInstance lim = make(rampLimiter(), {{"rising_rate", "10"},
                                             {"falling_rate", "10"},
-                                            {"min_output", "-1"},
-                                            {"max_output", "5"},
+                                            {"output_min", "-1"},
+                                            {"output_max", "5"},
                                             {"start_at_input", "false"}});
   const size_t out = outputIndex(lim, "output");
   const double h = 0.01;
@@ -122,7 +122,7 @@ TEST_CASE("The ramp limiter output stays within its limits and leaves a limit wi
   // An initial value beyond a limit starts at the limit.
   PluginInstance clamped = make(rampLimiter(), {{"rising_rate", "1"},
                                                 {"falling_rate", "1"},
-                                                {"max_output", "5"},
+                                                {"output_max", "5"},
                                                 {"start_at_input", "false"},
                                                 {"initial", "8"}});
   CHECK(evaluate(clamped, input(8.0, 0.0)).outputs[out] == 5.0);
@@ -156,6 +156,6 @@ TEST_CASE("The ramp limiter refuses rates that are not positive and crossed limi
   CHECK_THAT(
       refusalOf(
           rampLimiter(),
-          {{"rising_rate", "1"}, {"falling_rate", "1"}, {"min_output", "3"}, {"max_output", "2"}}),
-      Contains("min_output") && Contains("max_output"));
+          {{"rising_rate", "1"}, {"falling_rate", "1"}, {"output_min", "3"}, {"output_max", "2"}}),
+      Contains("output_min") && Contains("output_max"));
 }
