@@ -17,6 +17,8 @@ function(ftb_add_plugin name)
 endfunction()
 
 add_subdirectory(speed_pi)
+add_subdirectory(starter)
+add_subdirectory(dyno_brake)
 add_subdirectory(cylinder_pressure)
 add_subdirectory(rev_limiter)
 add_subdirectory(ramp_limiter)

@@ -7,6 +7,8 @@ set(FTB_PLUGIN_TEST_SOURCES
   pid_test.cpp
   filter_test.cpp
   transfer_function_test.cpp
+  starter_test.cpp
+  dyno_brake_test.cpp
   cylinder_pressure_test.cpp
   fired_slider_crank_test.cpp
   rev_limiter_test.cpp

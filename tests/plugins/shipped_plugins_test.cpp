@@ -20,6 +20,9 @@ namespace {
 // with a required parameter missing here fails the tests below, so this list stays complete.
 const std::map<std::string, std::vector<std::pair<std::string, std::string>>> kRequired = {
     {"ftb.speed_pi", {{"target_speed", "300"}}},
+    {"ftb.starter", {{"target_speed", "300"}}},
+    {"ftb.dyno_brake",
+     {{"mode", "profile"}, {"start_speed", "1500"}, {"end_speed", "800"}, {"duration", "0.2"}}},
     {"ftb.filter", {{"cutoff_frequency", "20"}}},
     {"ftb.transfer_function", {{"numerator", "[1, 2]"}, {"denominator", "[1, 3, 100]"}}},
     {"ftb.rev_limiter", {{"limit_speed", "400"}}},
