@@ -108,7 +108,9 @@ static const ftb_port_desc_t dyno_inputs[IN_COUNT] = {
 static const ftb_port_desc_t dyno_outputs[OUT_COUNT] = {
     PS_OUTPUT("torque", "N*m",
               "Brake torque on the crank, positive driving: <= 0 while the crank turns forwards."),
-    PS_OUTPUT("power", "W", "Power absorbed by the brake, -torque * crank speed (>= 0)."),
+    PS_OUTPUT("power", "W",
+              "Power absorbed by the brake, -torque * crank speed (>= 0 while the crank turns "
+              "forwards)."),
     PS_OUTPUT("reference_speed", "rad/s",
               "Speed the brake tracks (target_speed or the profile; the crank speed in mode "
               "damper or while open)."),
