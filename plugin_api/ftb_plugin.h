@@ -1,5 +1,5 @@
 /*
- * ftb_plugin.h — the FTB plugin ABI, version 1.
+ * ftb_plugin.h — the FTB plugin ABI, version 1 (1.1: FTB_UNIT_ANY).
  *
  * This is the only header a plugin needs. It is pure C99 (it also compiles as C11 and C++17),
  * includes only <stdint.h> and <stddef.h>, and describes a binary interface: a shared library
@@ -73,7 +73,7 @@ extern "C" {
  * ============================================================================================ */
 
 #define FTB_ABI_VERSION_MAJOR 1
-#define FTB_ABI_VERSION_MINOR 0
+#define FTB_ABI_VERSION_MINOR 1
 #define FTB_ABI_VERSION_PATCH 0
 
 typedef struct ftb_version {
@@ -140,7 +140,8 @@ typedef struct ftb_param_desc {
   uint32_t struct_size; /* sizeof(ftb_param_desc_t) */
   const char* name;     /* identifier: [A-Za-z_][A-Za-z0-9_]*, unique within the plugin */
   ftb_value_type_t type;
-  const char* unit;  /* SI unit of numbers ("Pa", "rad/s", "N*m"); "" if dimensionless */
+  const char* unit;  /* SI unit of numbers ("Pa", "rad/s", "N*m"); "" if dimensionless;
+                        FTB_UNIT_ANY: any unit, converted to SI (defined with the ports below) */
   uint32_t flags;    /* FTB_PARAM_* */
   ftb_value_t value; /* default; ignored when FTB_PARAM_REQUIRED is set. Its type must be `type`. */
   double min_value;  /* inclusive lower bound, with FTB_PARAM_HAS_MIN */
@@ -156,10 +157,20 @@ typedef struct ftb_param_desc {
 
 #define FTB_PORT_REQUIRED (1u << 0) /* input ports: the scenario must wire it */
 
+/* The unit of a port or number parameter of a GENERIC block (a PID, a filter, a gain, a switch)
+ * that carries whatever the scenario wires to it: an input declared FTB_UNIT_ANY accepts a
+ * signal of any dimension, an output declared FTB_UNIT_ANY may drive any input or force (the
+ * scenario's author answers for the dimensions), and a number parameter declared FTB_UNIT_ANY
+ * takes a plain number as written or a value with any unit ftb knows, converted to SI
+ * ("3000 rpm" arrives as 314.159...). Sensors show such an output's unit as "*". Since ABI 1.1;
+ * an ABI 1.0 host treats "*" as a unit it does not know, which it does not check either. */
+#define FTB_UNIT_ANY "*"
+
 typedef struct ftb_port_desc {
   uint32_t struct_size; /* sizeof(ftb_port_desc_t) */
   const char* name;     /* identifier, unique among the plugin's inputs (or outputs) */
-  const char* unit;     /* SI unit; "" if dimensionless (0/1 switches are dimensionless) */
+  const char* unit;     /* SI unit; "" if dimensionless (0/1 switches are dimensionless);
+                           FTB_UNIT_ANY for a generic block's signal */
   uint32_t flags;       /* FTB_PORT_* */
   double default_value; /* inputs: the value an unwired input reads; outputs: ignored */
   const char* doc;      /* one sentence for `ftb plugins`; never NULL */

@@ -40,6 +40,8 @@ void checkDimension(const SignalRef& signal, const std::vector<PluginBinding>& b
                     const std::string& subject) {
   if (signal.source == SignalSource::User) return;  // user signals carry no unit
   const std::string unit = signalUnit(signal, bindings);
+  // A generic block's port carries whatever is wired (FTB_UNIT_ANY): no dimension to compare.
+  if (unit == FTB_UNIT_ANY || expected_unit == FTB_UNIT_ANY) return;
   const std::optional<Unit> have = parseUnit(unit), want = parseUnit(expected_unit);
   if (!have || !want || have->dimension == want->dimension) return;
   throw InputError(signal.where, subject,

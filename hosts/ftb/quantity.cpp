@@ -1,5 +1,7 @@
 #include "quantity.h"
 
+#include "ftb_plugin.h"
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -439,6 +441,14 @@ double convertToUnit(std::string_view text, std::string_view declared_unit,
                      const SourceLocation& where, const std::string& subject) {
   const QuantityText q = splitQuantity(text, where, subject);
   if (q.unit.empty()) return q.number;  // a plain number is in the declared unit already
+  if (declared_unit == FTB_UNIT_ANY) {
+    // A generic block's parameter: any unit ftb knows, to SI.
+    std::string why, hint;
+    const std::optional<Unit> unit = parseUnit(q.unit, &why, &hint);
+    if (!unit)
+      throw InputError(where, subject, why + " in '" + std::string(trim(text)) + "'", hint);
+    return q.number * unit->factor_to_si;
+  }
   const std::optional<Unit> target = parseUnit(declared_unit);
   if (!target)
     throw InputError(where, subject,

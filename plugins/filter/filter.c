@@ -63,11 +63,12 @@ static const ftb_param_desc_t filter_params[P_COUNT] = {
 };
 
 static const ftb_port_desc_t filter_inputs[IN_COUNT] = {
-    PS_REQUIRED_INPUT("input", "", "Signal to filter (any unit; the output has the same)."),
+    PS_REQUIRED_INPUT("input", FTB_UNIT_ANY,
+                      "Signal to filter (any unit; the output has the same)."),
 };
 
 static const ftb_port_desc_t filter_outputs[OUT_COUNT] = {
-    PS_OUTPUT("output", "", "Filtered signal, in the unit of the input."),
+    PS_OUTPUT("output", FTB_UNIT_ANY, "Filtered signal, in the unit of the input."),
 };
 
 typedef enum { LOWPASS1, HIGHPASS1, LOWPASS2, HIGHPASS2 } filter_type_t;

@@ -39,29 +39,29 @@ static const ftb_param_desc_t gain_sum_params[P_COUNT] = {
                  .max_count = IN_COUNT,
                  .doc = "Gains [g1, ..., g4] of in1..in4 (output unit per input unit); inputs "
                         "past the end of a shorter list take gain 1."},
-    [P_OFFSET] =
-        PS_NUMBER("offset", "signal", 0.0, "Constant added to the sum, in the output's SI unit."),
+    [P_OFFSET] = PS_NUMBER("offset", FTB_UNIT_ANY, 0.0,
+                           "Constant added to the sum, in the output's SI unit."),
     [P_SPEED_GAIN] = PS_NUMBER(
-        "speed_gain", "signal/(rad/s)", 0.0,
+        "speed_gain", FTB_UNIT_ANY, 0.0,
         "Gain of the crank speed term speed_gain*omega (e.g. -c for a viscous friction torque "
         "-c*omega in N*m/(rad/s)); its derivative goes to the Newton matrix."),
-    [P_OUTPUT_MIN] = PS_NUMBER("output_min", "signal", -1e30,
+    [P_OUTPUT_MIN] = PS_NUMBER("output_min", FTB_UNIT_ANY, -1e30,
                                "Lower limit of the output (default -1e30: no limit)."),
-    [P_OUTPUT_MAX] = PS_NUMBER("output_max", "signal", 1e30,
+    [P_OUTPUT_MAX] = PS_NUMBER("output_max", FTB_UNIT_ANY, 1e30,
                                "Upper limit of the output (default 1e30: no limit); must be >= "
                                "output_min."),
 };
 
 static const ftb_port_desc_t gain_sum_inputs[IN_COUNT] = {
-    [IN_1] = PS_INPUT("in1", "signal", 0.0, "First term, multiplied by gains[0]."),
-    [IN_2] = PS_INPUT("in2", "signal", 0.0, "Second term, multiplied by gains[1] (or 1)."),
-    [IN_3] = PS_INPUT("in3", "signal", 0.0, "Third term, multiplied by gains[2] (or 1)."),
-    [IN_4] = PS_INPUT("in4", "signal", 0.0, "Fourth term, multiplied by gains[3] (or 1)."),
+    [IN_1] = PS_INPUT("in1", FTB_UNIT_ANY, 0.0, "First term, multiplied by gains[0]."),
+    [IN_2] = PS_INPUT("in2", FTB_UNIT_ANY, 0.0, "Second term, multiplied by gains[1] (or 1)."),
+    [IN_3] = PS_INPUT("in3", FTB_UNIT_ANY, 0.0, "Third term, multiplied by gains[2] (or 1)."),
+    [IN_4] = PS_INPUT("in4", FTB_UNIT_ANY, 0.0, "Fourth term, multiplied by gains[3] (or 1)."),
 };
 
 static const ftb_port_desc_t gain_sum_outputs[OUT_COUNT] = {
     [OUT_OUTPUT] =
-        PS_OUTPUT("output", "signal",
+        PS_OUTPUT("output", FTB_UNIT_ANY,
                   "offset + sum of gain*input + speed_gain*crank speed, within the output limits."),
 };
 

@@ -28,8 +28,9 @@
  * (integral, derivative, previous step), so a later enable starts bumplessly from rest.
  *
  * Units: the block is generic; its signals carry whatever the scenario wires (a setpoint in
- * rad/s and an output in N*m make kp a N*m/(rad/s) gain). Ports and gains are declared
- * dimensionless ("").
+ * rad/s and an output in N*m make kp a N*m/(rad/s) gain). Signal ports, gains and limits are
+ * declared FTB_UNIT_ANY: any signal may be wired, and a gain may be written with its unit
+ * ("3 N*m/(rad/s)"), converted to SI.
  *
  * State advances ONLY in commit(); evaluate() is pure. No allocation after create().
  */
@@ -46,21 +47,21 @@ enum { OUT_OUTPUT, OUT_COUNT };
 #define PID_NO_LIMIT 1e30
 
 static const ftb_param_desc_t pid_params[P_COUNT] = {
-    PS_NUMBER("kp", "", 1.0,
+    PS_NUMBER("kp", FTB_UNIT_ANY, 1.0,
               "Proportional gain: output per unit of error e = setpoint - measurement (a "
               "negative gain makes a reverse-acting controller)."),
-    PS_NUMBER("ki", "", 0.0,
+    PS_NUMBER("ki", FTB_UNIT_ANY, 0.0,
               "Integral gain: output per unit of error per second (0: no integral action)."),
-    PS_NUMBER("kd", "", 0.0,
+    PS_NUMBER("kd", FTB_UNIT_ANY, 0.0,
               "Derivative gain: output per unit of measurement rate (times seconds); acts on "
               "-d(measurement)/dt so a setpoint step does not kick (0: none)."),
     PS_NUMBER_MIN("derivative_filter_time", "s", 0.0, 0.0,
                   "Time constant Tf of the first-order filter on the derivative term (0: "
                   "unfiltered backward difference); a few steps or kd/(kp*N), N = 5..20."),
-    PS_NUMBER("output_min", "", -PID_NO_LIMIT,
+    PS_NUMBER("output_min", FTB_UNIT_ANY, -PID_NO_LIMIT,
               "Lower output limit (with anti-windup); default -1e30, i.e. none. Must be < "
               "output_max."),
-    PS_NUMBER("output_max", "", PID_NO_LIMIT,
+    PS_NUMBER("output_max", FTB_UNIT_ANY, PID_NO_LIMIT,
               "Upper output limit (with anti-windup); default 1e30, i.e. none."),
     PS_STRING("measure", "input",
               "Where the measurement comes from: 'input' (the measurement port) or "
@@ -68,18 +69,18 @@ static const ftb_param_desc_t pid_params[P_COUNT] = {
 };
 
 static const ftb_port_desc_t pid_inputs[IN_COUNT] = {
-    PS_REQUIRED_INPUT("setpoint", "", "Reference r the measurement is driven to."),
-    PS_INPUT("measurement", "", 0.0,
+    PS_REQUIRED_INPUT("setpoint", FTB_UNIT_ANY, "Reference r the measurement is driven to."),
+    PS_INPUT("measurement", FTB_UNIT_ANY, 0.0,
              "Controlled quantity y (wire it with measure = input; ignored with measure = "
              "crank_speed)."),
     PS_INPUT("enable", "", 1.0,
              "1: control; 0: output 0 and state reset (integral, derivative), bumpless restart."),
-    PS_INPUT("feedforward", "", 0.0,
+    PS_INPUT("feedforward", FTB_UNIT_ANY, 0.0,
              "Added to the PID output before the limits (e.g. a known load torque)."),
 };
 
 static const ftb_port_desc_t pid_outputs[OUT_COUNT] = {
-    PS_OUTPUT("output", "",
+    PS_OUTPUT("output", FTB_UNIT_ANY,
               "Controller output kp*e + I + D + feedforward in [output_min, output_max]; 0 "
               "while disabled."),
 };

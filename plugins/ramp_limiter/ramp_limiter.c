@@ -21,8 +21,8 @@
  *
  * evaluate() computes y_{n+1} from the committed y_n and the input in ctx and stores nothing;
  * commit() stores it. The output depends on the input only, not on the crank, so there are no
- * partial derivatives. Units: the output has the input's unit ("signal"), the rates that unit
- * per second; write parameters as plain SI numbers.
+ * partial derivatives. Units: generic (FTB_UNIT_ANY): the output has the input's unit, the rates
+ * that unit per second; parameters are plain SI numbers or carry a unit ("2500 rpm/s").
  */
 #include <stdlib.h>
 
@@ -48,26 +48,26 @@ static const ftb_param_desc_t ramp_limiter_params[P_COUNT] = {
         "falling_rate", "signal/s", 0.0,
         "Largest rate of decrease of the output (a positive number), in the input's SI unit "
         "per second; > 0."),
-    [P_OUTPUT_MIN] = PS_NUMBER("output_min", "signal", -1e30,
+    [P_OUTPUT_MIN] = PS_NUMBER("output_min", FTB_UNIT_ANY, -1e30,
                                "Lower limit of the output (default -1e30: no limit)."),
-    [P_OUTPUT_MAX] = PS_NUMBER("output_max", "signal", 1e30,
+    [P_OUTPUT_MAX] = PS_NUMBER("output_max", FTB_UNIT_ANY, 1e30,
                                "Upper limit of the output (default 1e30: no limit); must be >= "
                                "output_min."),
     [P_START_AT_INPUT] = PS_BOOL(
         "start_at_input", 1,
         "true: the output starts at the input's first value (no ramp at the start); false: it "
         "starts at `initial` and ramps from there."),
-    [P_INITIAL] =
-        PS_NUMBER("initial", "signal", 0.0, "Output at the start when start_at_input is false."),
+    [P_INITIAL] = PS_NUMBER("initial", FTB_UNIT_ANY, 0.0,
+                            "Output at the start when start_at_input is false."),
 };
 
 static const ftb_port_desc_t ramp_limiter_inputs[IN_COUNT] = {
-    [IN_INPUT] = PS_REQUIRED_INPUT("input", "signal",
+    [IN_INPUT] = PS_REQUIRED_INPUT("input", FTB_UNIT_ANY,
                                    "The signal to follow (any unit; the output has the same)."),
 };
 
 static const ftb_port_desc_t ramp_limiter_outputs[OUT_COUNT] = {
-    [OUT_OUTPUT] = PS_OUTPUT("output", "signal",
+    [OUT_OUTPUT] = PS_OUTPUT("output", FTB_UNIT_ANY,
                              "The input, followed at bounded rates and within the output limits."),
 };
 

@@ -50,11 +50,11 @@ static const ftb_param_desc_t switch_params[P_COUNT] = {
                      .doc = "What the block computes: greater, less (a against b + threshold, "
                             "with hysteresis, latched on commit), and, or, xor, not (of a), "
                             "select (c on ? a : b)."},
-    [P_THRESHOLD] = PS_NUMBER("threshold", "signal", 0.0,
+    [P_THRESHOLD] = PS_NUMBER("threshold", FTB_UNIT_ANY, 0.0,
                               "greater/less: added to input b; with b unwired the comparison "
                               "is a against this constant. In a's SI unit."),
     [P_HYSTERESIS] = PS_NUMBER_MIN(
-        "hysteresis", "signal", 0.0, 0.0,
+        "hysteresis", FTB_UNIT_ANY, 0.0, 0.0,
         "greater/less: width of the band in which the output holds: greater turns off below "
         "b + threshold - hysteresis, less above b + threshold + hysteresis; in a's SI unit."),
     [P_INITIAL] =
@@ -62,10 +62,10 @@ static const ftb_param_desc_t switch_params[P_COUNT] = {
 };
 
 static const ftb_port_desc_t switch_inputs[IN_COUNT] = {
-    [IN_A] = PS_INPUT("a", "signal", 0.0,
+    [IN_A] = PS_INPUT("a", FTB_UNIT_ANY, 0.0,
                       "Compared value (greater/less), first logic input, or the value select "
                       "passes while c is on."),
-    [IN_B] = PS_INPUT("b", "signal", 0.0,
+    [IN_B] = PS_INPUT("b", FTB_UNIT_ANY, 0.0,
                       "Variable part of the threshold (greater/less), second logic input, or "
                       "the value select passes while c is off."),
     [IN_C] =
@@ -73,7 +73,7 @@ static const ftb_port_desc_t switch_inputs[IN_COUNT] = {
 };
 
 static const ftb_port_desc_t switch_outputs[OUT_COUNT] = {
-    [OUT_OUTPUT] = PS_OUTPUT("output", "signal",
+    [OUT_OUTPUT] = PS_OUTPUT("output", FTB_UNIT_ANY,
                              "0/1 for comparisons and logic; the selected input for select."),
 };
 

@@ -66,11 +66,11 @@ static const ftb_param_desc_t tf_params[P_COUNT] = {
 };
 
 static const ftb_port_desc_t tf_inputs[IN_COUNT] = {
-    PS_REQUIRED_INPUT("input", "", "Input u of H(s) (any unit)."),
+    PS_REQUIRED_INPUT("input", FTB_UNIT_ANY, "Input u of H(s) (any unit)."),
 };
 
 static const ftb_port_desc_t tf_outputs[OUT_COUNT] = {
-    PS_OUTPUT("output", "", "Output y = H(s) u (in the input's unit times that of H)."),
+    PS_OUTPUT("output", FTB_UNIT_ANY, "Output y = H(s) u (in the input's unit times that of H)."),
 };
 
 typedef struct transfer_function {

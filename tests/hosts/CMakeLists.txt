@@ -22,7 +22,7 @@ target_compile_definitions(ftb_host_tests PRIVATE
   FTB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FTB_SPEED_PI_PLUGIN="$<TARGET_FILE:speed_pi>"
   FTB_TEMPLATE_PLUGIN="$<TARGET_FILE:dahl_friction>")
-add_dependencies(ftb_host_tests ${FTB_TEST_PLUGIN_TARGETS} speed_pi dahl_friction)
+add_dependencies(ftb_host_tests ${FTB_TEST_PLUGIN_TARGETS} speed_pi dahl_friction pid filter)
 target_compile_definitions(ftb_host_tests PRIVATE FTB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 ftb_add_catch_tests(ftb_host_tests)
 

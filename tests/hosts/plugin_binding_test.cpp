@@ -71,6 +71,34 @@ solver: {step_size: 1e-4, end_time: 0.01}
   CHECK(b[1].inputs[0].constant == b[1].plugin.descriptor->inputs[0].default_value);
 }
 
+TEST_CASE("generic blocks declared FTB_UNIT_ANY take and drive signals of any dimension",
+          "[plugin_binding]") {
+  // A filter on the crank speed (rad/s) into a PID on it whose output (N*m) drives the crank:
+  // dimension checks skip FTB_UNIT_ANY ports, and a gain written with its unit arrives in SI.
+  std::string text = R"(schema_version: 1
+parts:
+  crank: {type: rigid, mass: 1, center_of_mass: [0, 0, 0], inertia: [1, 1, 1]}
+joints:
+  main: {type: revolute, parts: [crank, ground], at: [0, 0, 0], axis: [0, 0, 1]}
+engine: {crank_joint: main, cylinder_axis: [1, 0, 0]}
+plugins:
+  smooth: {plugin: ftb.filter, parameters: {cutoff_frequency: 50 Hz}, inputs: {input: crank_speed}}
+  speed: {plugin: ftb.pid, parameters: {kp: 2 N*m/rpm}, inputs: {setpoint: 3000 rpm, measurement: smooth.output}}
+forces:
+  drive: {type: joint_torque, joint: main, value: speed.output}
+solver: {step_size: 1e-4, end_time: 0.01}
+)";
+  const Scenario s = parseScenario(text, "generic.yaml");
+  const PluginRegistry registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
+  const std::vector<PluginBinding> b = bindPlugins(s, registry);
+  REQUIRE(b.size() == 2);
+  const ftb_plugin_t& pid = *b[1].plugin.descriptor;
+  CHECK(b[1].params[paramIndex(pid, "kp")].as.number ==
+        Approx(2.0 * 60.0 / (2.0 * kPi)).epsilon(kRelTol));
+  CHECK(b[1].inputs[0].constant == Approx(100.0 * kPi).epsilon(kRelTol));  // 3000 rpm
+  CHECK(signalUnit(s.forces[0].value.signal, b) == FTB_UNIT_ANY);
+}
+
 TEST_CASE("every bad binding file gives exactly its expected location and message",
           "[plugin_binding][bad_input]") {
   const std::vector<BadInputFile> files = badInputFiles(kData + "/bad_bindings");

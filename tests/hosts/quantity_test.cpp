@@ -1,5 +1,7 @@
 #include "quantity.h"
 
+#include "ftb_plugin.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -183,6 +185,11 @@ TEST_CASE("convertToUnit expresses a quantity in the unit a plugin declares", "[
   CHECK(conv("0.5 N*m*s/rad", "N*m/(rad/s)") == Approx(0.5).epsilon(kRelTol));
   CHECK(conv("1 N*m/rpm", "N*m/(rad/s)") == Approx(60.0 / (2.0 * kPi)).epsilon(kRelTol));
   CHECK(conv("7", "furlong") == 7.0);  // an unknown declared unit still takes a plain number
+  // FTB_UNIT_ANY (a generic block's gain or limit): any unit ftb knows, to SI.
+  CHECK(conv("3000 rpm", FTB_UNIT_ANY) == Approx(100.0 * kPi).epsilon(kRelTol));
+  CHECK(conv("3 N*m/(rad/s)", FTB_UNIT_ANY) == Approx(3.0).epsilon(kRelTol));
+  CHECK(conv("2 mm", FTB_UNIT_ANY) == Approx(2e-3).epsilon(kRelTol));
+  CHECK(conv("4", FTB_UNIT_ANY) == 4.0);
 
   const auto error = [&](const char* text, const char* unit) -> std::string {
     try {
@@ -201,6 +208,7 @@ TEST_CASE("convertToUnit expresses a quantity in the unit a plugin declares", "[
         "expected a value in J (an energy: J, kJ), got '5 N'");  // J reads as an energy
   CHECK_THAT(error("7 m", "furlong"), Catch::Contains("'furlong' is not one ftb knows"));
   CHECK_THAT(error(".nan", "Pa"), Catch::Contains("non-finite"));
+  CHECK_THAT(error("4 furlong", FTB_UNIT_ANY), Catch::Contains("furlong"));
 }
 
 TEST_CASE("startsLikeNumber tells constants from signal names", "[quantity]") {
