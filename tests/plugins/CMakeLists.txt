@@ -2,28 +2,20 @@
 # line). They load each plugin's .so from the build tree's plugin folder through the host's
 # loader, exactly as `ftb run` does, and check its math against closed forms or a second
 # implementation.
-set(FTB_PLUGIN_TEST_SOURCES
-  shipped_plugins_test.cpp
-  pid_test.cpp
-  filter_test.cpp
-  transfer_function_test.cpp
-  starter_test.cpp
-  dyno_brake_test.cpp
+add_executable(ftb_plugin_tests
   cylinder_pressure_test.cpp
+  dyno_brake_test.cpp
+  filter_test.cpp
   fired_slider_crank_test.cpp
-  rev_limiter_test.cpp
-  ramp_limiter_test.cpp
-  switch_test.cpp
   gain_sum_test.cpp
+  pid_test.cpp
+  ramp_limiter_test.cpp
+  rev_limiter_test.cpp
+  shipped_plugins_test.cpp
+  starter_test.cpp
+  switch_test.cpp
+  transfer_function_test.cpp
 )
-# TRANSITIONAL (removed before the issue closes): skip sources not written yet.
-set(FTB_PLUGIN_TEST_EXISTING)
-foreach(src ${FTB_PLUGIN_TEST_SOURCES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-    list(APPEND FTB_PLUGIN_TEST_EXISTING ${src})
-  endif()
-endforeach()
-add_executable(ftb_plugin_tests ${FTB_PLUGIN_TEST_EXISTING})
 target_include_directories(ftb_plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hosts)
 target_link_libraries(ftb_plugin_tests PRIVATE ftb_host ftb_catch_main ftb::warnings)
 get_property(FTB_SHIPPED_PLUGINS GLOBAL PROPERTY FTB_SHIPPED_PLUGIN_TARGETS)
