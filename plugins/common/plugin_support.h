@@ -198,7 +198,10 @@ static inline ps_pid_result_t ps_pid_evaluate(const ps_pid_t* pid, const ps_pid_
   const double denom = pid->tf_s + h;
   out.derivative = denom > 0.0 ? (pid->tf_s * state->derivative - pid->kd * (y - y_prev)) / denom
                                : state->derivative;
-  const double d_dy = denom > 0.0 ? -pid->kd / denom : 0.0;
+  /* Before the first commit y_n and e_n are the current values: the derivative term does not
+   * depend on y then, and the integral increment is ki*h*e (not half of it). */
+  const double d_dy = denom > 0.0 && state->primed ? -pid->kd / denom : 0.0;
+  const double di_dy = state->primed ? -pid->ki * h * 0.5 : -pid->ki * h;
   const double increment = pid->ki * h * 0.5 * (e_prev + e);
   const double tentative = pid->kp * e + state->integral + increment + out.derivative;
   const int windup =
@@ -207,7 +210,7 @@ static inline ps_pid_result_t ps_pid_evaluate(const ps_pid_t* pid, const ps_pid_
   out.u_unlimited = pid->kp * e + out.integral + out.derivative;
   out.u = ps_clamp(out.u_unlimited, pid->u_min, pid->u_max);
   out.limited = out.u != out.u_unlimited;
-  out.du_dmeasurement = out.limited ? 0.0 : -pid->kp + d_dy - (windup ? 0.0 : pid->ki * h * 0.5);
+  out.du_dmeasurement = out.limited ? 0.0 : -pid->kp + d_dy + (windup ? 0.0 : di_dy);
   return out;
 }
 

@@ -87,11 +87,10 @@ TEST_CASE("starter follows the closed-form PID step response on a first-order pl
   }
   INFO("largest deviation from the closed form: " << worst << " rad/s");
   CHECK(worst < kRelTol * target);
-  // The partial −kp − kd/h − ki h/2 makes Newton exact from the second step on. (In the first
-  // step ps_pid has no previous measurement, so D does not depend on ω and the integral is a
-  // rectangle, yet ps_pid_evaluate still reports −kd/h − ki h/2: a Newton-matrix error only,
-  // which slows that one step's convergence; reported to the helper's owner.)
-  CHECK(maxResidual(run, 2) < 1e-9);
+  // The partial makes Newton exact in every step: −kp − kd/h − ki h/2 once a step is committed,
+  // −kp − ki h in the first (no previous measurement: D does not depend on ω, the integral
+  // increment is a rectangle).
+  CHECK(maxResidual(run, 0) < 1e-9);
   // The closed form overshoots (zeta = 0.5 with kd): a P-only or wrong-kd loop would not match.
   CHECK(peak > 1.05 * target);
 }
