@@ -76,6 +76,8 @@ const std::vector<Symbol>& symbols() {
       // electrical, thermal
       {"A", 1.0, dim(0, 0, 0, 1)},
       {"V", 1.0, dim(2, 1, -3, -1)},
+      {"ohm", 1.0, dim(2, 1, -3, -2)},
+      {"mohm", 1e-3, dim(2, 1, -3, -2)},
       {"K", 1.0, dim(0, 0, 0, 0, 1)},
       // ratio
       {"%", 0.01, dim(0, 0, 0)},

@@ -117,8 +117,8 @@ static const ftb_param_desc_t starter_params[P_COUNT] = {
     PS_NUMBER_MIN("back_emf_constant", "V*s/rad", 0.03, 0.0,
                   "Motor back-EMF constant ke: volts per rad/s of motor speed (equals kt in SI "
                   "for an ideal motor); must be > 0."),
-    PS_NUMBER_MIN("resistance", "V/A", 0.05, 0.0,
-                  "Armature resistance [ohm] including brushes and cables; must be > 0."),
+    PS_NUMBER_MIN("resistance", "ohm", 0.05, 0.0,
+                  "Armature resistance including brushes and cables; must be > 0."),
     PS_NUMBER_MIN("supply_voltage", "V", 48.0, 0.0,
                   "Battery/supply voltage: the largest terminal voltage, which limits the torque "
                   "at speed; must be > 0."),

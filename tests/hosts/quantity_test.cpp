@@ -190,6 +190,8 @@ TEST_CASE("convertToUnit expresses a quantity in the unit a plugin declares", "[
   CHECK(conv("3 N*m/(rad/s)", FTB_UNIT_ANY) == Approx(3.0).epsilon(kRelTol));
   CHECK(conv("2 mm", FTB_UNIT_ANY) == Approx(2e-3).epsilon(kRelTol));
   CHECK(conv("4", FTB_UNIT_ANY) == 4.0);
+  CHECK(conv("50 mohm", "ohm") == Approx(0.05).epsilon(kRelTol));
+  CHECK(conv("2 V/A", "ohm") == Approx(2.0).epsilon(kRelTol));
 
   const auto error = [&](const char* text, const char* unit) -> std::string {
     try {
