@@ -42,6 +42,14 @@
  * first step. With latch_ignition false the input acts at once.
  * Input `enable` (0/1): below 0.5 no pressure and no force (e.g. before the engine is started).
  *
+ * Motored cycles. The paper keeps the fired shape for a cycle that does not fire, with
+ * P3_limited as its peak (motored_shape = paper, the default). Its expansion side is wider than
+ * its compression side, so a motored cycle still does net work: with the defaults about
+ * P3_limited/P3 of the fired torque (3 N*m for the paper's engine), which keeps a frictionless
+ * engine accelerating on the rev limiter. motored_shape = symmetric uses P3_limited g3^n about
+ * the TDC (360 deg) on both sides instead: compression and expansion cancel, as in a motored
+ * engine without losses (friction belongs to its own force element).
+ *
  * Partials (used in the Newton matrix): dF/d crank angle = A dp/dtheta (the cycle angle moves
  * with the crank angle), dF/d crank speed = A P3 g dN3/drpm * 60/(2 pi) while the cycle fires.
  *
@@ -49,6 +57,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ftb_plugin.h"
 #include "plugin_support.h"
@@ -68,6 +77,7 @@ enum {
   P_PISTON_AREA,
   P_N3_COEFFS,
   P_LATCH_IGNITION,
+  P_MOTORED_SHAPE,
   P_COUNT
 };
 enum { IN_ENABLE, IN_IGNITION, IN_COUNT };
@@ -117,6 +127,10 @@ static const ftb_param_desc_t cp_params[P_COUNT] = {
     PS_BOOL("latch_ignition", 1,
             "true: the ignition input decides once per cycle, at 180 deg (start of "
             "compression); false: it acts at once."),
+    PS_STRING("motored_shape", "paper",
+              "Curve of a cycle that does not fire: 'paper' (the fired shape with P3_limited, "
+              "as the paper does; it does net work) or 'symmetric' (P3_limited g^n about TDC on "
+              "both sides: no net work)."),
 };
 
 static const ftb_port_desc_t cp_inputs[IN_COUNT] = {
@@ -138,6 +152,7 @@ typedef struct cp_instance {
   const ftb_host_t* host;
   double p1, p2, p3, mu[3], sigma[3], n, p3_limited, area, c[4];
   int latch;
+  int motored_symmetric; /* motored_shape = symmetric */
   /* committed state */
   int primed;          /* a step has been committed */
   int fires;           /* the current cycle fires */
@@ -202,6 +217,11 @@ static ftb_status_t cp_create(const ftb_plugin_t* plugin, const ftb_host_t* host
                   mu3);
     return FTB_STATUS_INVALID_PARAMETER;
   }
+  const char* shape = params[P_MOTORED_SHAPE].as.string;
+  if (strcmp(shape, "paper") != 0 && strcmp(shape, "symmetric") != 0) {
+    ps_set_errorf(host, "motored_shape must be 'paper' or 'symmetric', got '%.40s'", shape);
+    return FTB_STATUS_INVALID_PARAMETER;
+  }
   if (!(params[P_PISTON_AREA].as.number > 0.0)) {
     ps_set_errorf(host, "piston_area must be > 0 m^2, got %g", params[P_PISTON_AREA].as.number);
     return FTB_STATUS_INVALID_PARAMETER;
@@ -225,6 +245,7 @@ static ftb_status_t cp_create(const ftb_plugin_t* plugin, const ftb_host_t* host
   for (uint32_t i = 0; i < params[P_N3_COEFFS].count && i < 4; ++i)
     s->c[i] = params[P_N3_COEFFS].as.list[i];
   s->latch = params[P_LATCH_IGNITION].as.boolean;
+  s->motored_symmetric = strcmp(params[P_MOTORED_SHAPE].as.string, "symmetric") == 0;
   *out = (ftb_instance_t*)s;
   return FTB_STATUS_OK;
 }
@@ -255,6 +276,11 @@ static ftb_status_t cp_evaluate(ftb_instance_t* instance, const ftb_context_t* c
     const double g = gauss(theta, s->mu[0], s->sigma[0]);
     p = s->p1 * g;
     dp_dtheta = -p * (theta - s->mu[0]) / (s->sigma[0] * s->sigma[0]);
+  } else if (theta < 540.0 && !fires && s->motored_symmetric) {
+    /* Motored: g3^n about the TDC on both sides, so compression and expansion cancel. */
+    const double z = (theta - 360.0) / s->sigma[2];
+    p = peak * exp(-0.5 * s->n * z * z);
+    dp_dtheta = -p * s->n * z / s->sigma[2];
   } else if (theta < 540.0) {
     const double g = gauss(theta, s->mu[2], s->sigma[2]);
     const double slope = -(theta - s->mu[2]) / (s->sigma[2] * s->sigma[2]); /* d ln g / d theta */

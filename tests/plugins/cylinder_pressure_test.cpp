@@ -209,7 +209,34 @@ TEST_CASE("cylinder_pressure takes an ignition change from the next compression 
   }
 }
 
+TEST_CASE("cylinder_pressure's symmetric motored cycle mirrors about TDC and does no net work",
+          "[plugins][cylinder_pressure]") {
+  // P3_limited g3^n about 360 deg while the cycle does not fire: p(360 - x) = p(360 + x), so with
+  // the cylinder volume also symmetric about TDC the compression and expansion work cancel.
+  PluginInstance cp =
+      make(cylinderPressure(), {{"motored_shape", "symmetric"}, {"latch_ignition", "false"}});
+  const size_t p = outputIndex(cp, "cylinder_pressure");
+  CHECK(evaluate(cp, at(360, 900, 1, 0)).outputs[p] == Approx(1.2e6).epsilon(1e-15));
+  for (double x = 0.5; x < 180; x += 3.7) {
+    const Evaluation before = evaluate(cp, at(360 - x, 900, 1, 0));
+    const Evaluation after = evaluate(cp, at(360 + x, 900, 1, 0));
+    INFO("x = " << x << " deg");
+    // The cycle angle goes through radians and back: 1e-13 deg of round-off in theta, i.e.
+    // 1e-11 relative in the curve at these slopes; 1 uPa absolute where it underflows.
+    constexpr double kMirrorTol = 1e-10;
+    CHECK(before.outputs[p] == Approx(after.outputs[p]).epsilon(kMirrorTol).margin(1e-6));
+    CHECK(before.d_dangle[p] == Approx(-after.d_dangle[p]).epsilon(kMirrorTol).margin(1e-6));
+    // Closed form: P3_limited exp(-n (theta - 360)^2 / (2 sigma3^2)).
+    CHECK(before.outputs[p] ==
+          Approx(1.2e6 * std::exp(-6 * x * x / (2 * 20 * 20))).epsilon(kMirrorTol).margin(1e-6));
+  }
+  // Firing cycles keep the paper's shape.
+  CHECK(evaluate(cp, at(373, 900, 1, 1)).outputs[p] == Approx(11.5e6).epsilon(1e-15));
+}
+
 TEST_CASE("cylinder_pressure refuses bad parameters naming them", "[plugins][cylinder_pressure]") {
+  CHECK_THAT(refusalOf(cylinderPressure(), {{"motored_shape", "round"}}),
+             Contains("motored_shape"));
   CHECK_THAT(refusalOf(cylinderPressure(), {{"sigma3", "0"}}), Contains("sigma3"));
   CHECK_THAT(refusalOf(cylinderPressure(), {{"sigma1", "0 deg"}}), Contains("sigma1"));
   CHECK_THAT(refusalOf(cylinderPressure(), {{"mu3", "180"}}), Contains("mu3"));
