@@ -5,6 +5,7 @@
 add_executable(ftb_plugin_tests
   cylinder_pressure_test.cpp
   dyno_brake_test.cpp
+  engine_sequence_test.cpp
   filter_test.cpp
   fired_slider_crank_test.cpp
   gain_sum_test.cpp

@@ -11,6 +11,7 @@
 #include "bench_test_support.h"
 #include "plugin_binding.h"
 #include "plugin_registry.h"
+#include "pressure_law_support.h"
 #include "scenario_loader.h"
 
 using namespace ftb::host;
@@ -18,36 +19,9 @@ using namespace ftb::host::test;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kCrankRadius = 26.9e-3, kRodLength = 105e-3, kArea = 4633e-6;
+constexpr double kPi = kExamplePi;
+constexpr double kArea = kPistonArea_m2;
 constexpr double kOmega = 9000.0 * 2.0 * kPi / 60.0;
-
-// The example's pressure law (peak-normalised eqs. 13-18, its parameters), theta in degrees.
-double pressure(double theta) {
-  auto g = [](double th, double mu, double sigma) {
-    return std::exp(-(th - mu) * (th - mu) / (2 * sigma * sigma));
-  };
-  if (theta < 180) return -50e3 * g(theta, 90, 30);
-  if (theta < 373) return 11.5e6 * std::pow(g(theta, 373, 20), 6);
-  if (theta < 540) return 11.5e6 * g(theta, 373, 20);
-  return 40e3 * g(theta, 630, 30);
-}
-
-// Work of the gas on the piston over one cycle, W = -∮ p A dx/dθ dθ with the pin position
-// x(θ) = r cos θ + sqrt(l² - r² sin² θ); midpoint rule on 10⁶ panels (error < 1e-9 relative).
-double indicatedWorkPerCycle() {
-  const int n = 1000000;
-  const double dth = 4 * kPi / n;
-  double w = 0;
-  for (int k = 0; k < n; ++k) {
-    const double th = (k + 0.5) * dth, s = std::sin(th), c = std::cos(th);
-    const double dx = -kCrankRadius * s -
-                      kCrankRadius * kCrankRadius * s * c /
-                          std::sqrt(kRodLength * kRodLength - kCrankRadius * kCrankRadius * s * s);
-    w -= pressure(std::fmod(th * 180 / kPi, 720.0)) * kArea * dx * dth;
-  }
-  return w;
-}
 
 }  // namespace
 
@@ -75,7 +49,7 @@ TEST_CASE("The fired slider-crank's drive absorbs the indicated torque of the pr
     // Crank angle 0 is the intake TDC (first_tdc: intake, tdc_angle 0): cycle = ω t mod 4π.
     REQUIRE(row[cc] == Approx(std::fmod(kOmega * row[ct], 4 * kPi)).margin(1e-9));
     REQUIRE(row[cs] == Approx(kOmega).epsilon(kSignalTol));
-    REQUIRE(row[cp] == Approx(pressure(cycle_deg)).margin(kSignalTol * 11.5e6));
+    REQUIRE(row[cp] == Approx(examplePressure(cycle_deg)).margin(kSignalTol * 11.5e6));
     REQUIRE(row[cf] == Approx(row[cp] * kArea).epsilon(kSignalTol).margin(1e-9));
     if (row[cp] > peak) peak = row[cp], peak_angle = cycle_deg;
   }
@@ -97,7 +71,7 @@ TEST_CASE("The fired slider-crank's drive absorbs the indicated torque of the pr
     sum += w * t.rows[k][cd];
   }
   const double mean_drive = sum / 800.0;
-  const double indicated_torque = indicatedWorkPerCycle() / (4 * kPi);
+  const double indicated_torque = exampleIndicatedWorkPerCycle() / (4 * kPi);
   INFO("indicated torque " << indicated_torque << " N*m, mean drive torque " << mean_drive
                            << ", relative difference "
                            << std::abs(mean_drive + indicated_torque) / indicated_torque);
