@@ -102,6 +102,24 @@
   }
 
 /* ============================================================================================
+ * The library table of a one-plugin library
+ * ============================================================================================ */
+
+/* Defines the library table holding the one plugin descriptor `plugin_` and exports
+ * ftb_plugin_entry returning it: `PS_SINGLE_PLUGIN_LIBRARY(my_plugin)` at the end of the file. */
+#define PS_SINGLE_PLUGIN_LIBRARY(plugin_)                                \
+  static const ftb_plugin_t* const ps_library_plugins[] = {&(plugin_)};  \
+  static const ftb_plugin_library_t ps_library = {                       \
+      .abi_version = FTB_ABI_VERSION,                                    \
+      .struct_size = sizeof(ftb_plugin_library_t),                       \
+      .plugin_count = 1,                                                 \
+      .plugins = ps_library_plugins,                                     \
+  };                                                                     \
+  FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) { \
+    return &ps_library;                                                  \
+  }
+
+/* ============================================================================================
  * Messages
  * ============================================================================================ */
 

@@ -353,15 +353,4 @@ static const ftb_plugin_t cylinder_pressure_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const cp_plugins[] = {&cylinder_pressure_plugin};
-
-static const ftb_plugin_library_t cp_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = cp_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &cp_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(cylinder_pressure_plugin)

@@ -335,15 +335,4 @@ static const ftb_plugin_t dyno_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const dyno_plugins[] = {&dyno_plugin};
-
-static const ftb_plugin_library_t dyno_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = dyno_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &dyno_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(dyno_plugin)

@@ -203,15 +203,4 @@ static const ftb_plugin_t filter_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const filter_plugins[] = {&filter_plugin};
-
-static const ftb_plugin_library_t filter_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = filter_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &filter_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(filter_plugin)

@@ -134,15 +134,4 @@ static const ftb_plugin_t gain_sum_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const gain_sum_plugins[] = {&gain_sum_plugin};
-
-static const ftb_plugin_library_t gain_sum_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = gain_sum_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &gain_sum_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(gain_sum_plugin)

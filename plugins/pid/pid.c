@@ -197,15 +197,4 @@ static const ftb_plugin_t pid_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const pid_plugins[] = {&pid_plugin};
-
-static const ftb_plugin_library_t pid_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = pid_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &pid_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(pid_plugin)

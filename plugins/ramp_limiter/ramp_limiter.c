@@ -160,15 +160,4 @@ static const ftb_plugin_t ramp_limiter_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const ramp_limiter_plugins[] = {&ramp_limiter_plugin};
-
-static const ftb_plugin_library_t ramp_limiter_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = ramp_limiter_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &ramp_limiter_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(ramp_limiter_plugin)

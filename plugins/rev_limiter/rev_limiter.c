@@ -141,15 +141,4 @@ static const ftb_plugin_t rev_limiter_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const rev_limiter_plugins[] = {&rev_limiter_plugin};
-
-static const ftb_plugin_library_t rev_limiter_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = rev_limiter_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &rev_limiter_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(rev_limiter_plugin)

@@ -33,6 +33,7 @@
 #include <stdlib.h>
 
 #include "ftb_plugin.h"
+#include "plugin_support.h"
 
 enum { P_TARGET_SPEED, P_RAMP_RATE, P_KP, P_KI, P_MAX_TORQUE, P_MIN_TORQUE, P_COUNT };
 enum { IN_ENABLE, IN_COUNT };
@@ -220,15 +221,4 @@ static const ftb_plugin_t speed_pi_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const speed_pi_plugins[] = {&speed_pi_plugin};
-
-static const ftb_plugin_library_t speed_pi_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = speed_pi_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &speed_pi_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(speed_pi_plugin)

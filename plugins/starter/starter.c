@@ -335,15 +335,4 @@ static const ftb_plugin_t starter_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const starter_plugins[] = {&starter_plugin};
-
-static const ftb_plugin_library_t starter_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = starter_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &starter_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(starter_plugin)

@@ -218,15 +218,4 @@ static const ftb_plugin_t switch_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const switch_plugins[] = {&switch_plugin};
-
-static const ftb_plugin_library_t switch_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = switch_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &switch_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(switch_plugin)

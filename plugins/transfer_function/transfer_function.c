@@ -271,15 +271,4 @@ static const ftb_plugin_t tf_plugin = {
     .get_extension = NULL,
 };
 
-static const ftb_plugin_t* const tf_plugins[] = {&tf_plugin};
-
-static const ftb_plugin_library_t tf_library = {
-    .abi_version = FTB_ABI_VERSION,
-    .struct_size = sizeof(ftb_plugin_library_t),
-    .plugin_count = 1,
-    .plugins = tf_plugins,
-};
-
-FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void) {
-  return &tf_library;
-}
+PS_SINGLE_PLUGIN_LIBRARY(tf_plugin)
