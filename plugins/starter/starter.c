@@ -191,7 +191,8 @@ static void starter_law(const starter_t* s, const ftb_context_t* ctx, starter_st
     const double t_hi = g_kt * (s->supply_voltage - emf) / s->resistance;
     const double t_lo = g_kt * (-s->supply_voltage - emf) / s->resistance;
     const double t_dspeed = -g_kt * emf_dspeed / s->resistance;
-    const int hi_is_voltage = t_hi<s->max_torque, lo_is_voltage = t_lo> s->min_torque;
+    const int hi_is_voltage = (t_hi < s->max_torque);
+    const int lo_is_voltage = (t_lo > s->min_torque);
     const double upper = hi_is_voltage ? t_hi : s->max_torque;
     const double lower = lo_is_voltage ? t_lo : s->min_torque;
     ps_pid_t pid = s->pid;
