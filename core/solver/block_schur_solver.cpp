@@ -1,10 +1,11 @@
 // Block-elimination solver for saddle-point Newton matrices; see linear_solver.h.
 //
-// Sizes here are small (6×6 body blocks, a few dozen constraints) and the solver runs several
-// times per time step, so it avoids Eigen's general matrix kernels (which allocate blocking
-// workspace and carry dispatch overhead at these sizes): plain loops on preallocated row-major
-// storage, Gauss–Jordan inverses of the body blocks, and an in-place LU with partial pivoting
-// of the Schur complement. Measured in tests/benchmarks/README.md.
+// Sizes here are small (6×6 body blocks or groups of a few coupled bodies, a few dozen
+// constraints) and the solver runs several times per time step, so it avoids Eigen's general
+// matrix kernels (which allocate blocking workspace and carry dispatch overhead at these sizes):
+// plain loops on preallocated row-major storage, Gauss–Jordan inverses of the group blocks, and
+// an in-place LU with partial pivoting of the Schur complement. Measured in
+// tests/benchmarks/README.md.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -122,34 +123,107 @@ bool invertSmall(int d, double* a, double* inv) {
   return true;
 }
 
+// A merged group (two or more bodies coupled through S) above this many DOFs makes `choose`
+// fall back to dense LU / KLU. The group's Gauss–Jordan inverse and S_g⁻¹ B grow as d³ and d² c
+// and fill in whatever sparsity the coupling had, so the margin over the fallback shrinks with d:
+// on inline engines whose pistons' gas forces all depend on the crank (one group of crank and
+// pistons, tests/benchmarks/README.md) block Schur beat dense LU by 1.4× at 12 DOFs, 1.6× at 48
+// and only 1.08× at 66. 48 (eight rigid bodies) keeps a clear margin. Single bodies are exempt:
+// their block is what the solver was built for (a flexible body's modes) and was always accepted.
+constexpr int kMaxMergedGroupDofs = 48;
+
+/// Bodies of S that share a block: union-find over the structural non-zeros of the top-left
+/// n×n of `pattern` between rows of different bodies (kkt.blocks maps rows to bodies). Each group
+/// lists its bodies in ascending order and its rows as the union of theirs, in the same order.
+struct BodyGroup {
+  std::vector<int> bodies;
+  std::vector<int> rows;
+};
+
+std::vector<BodyGroup> groupBodies(const Eigen::MatrixXd& pattern, const KktStructure& kkt) {
+  const int n = kkt.n, nb = static_cast<int>(kkt.blocks.size());
+  FTB_DEMAND(pattern.rows() == n + kkt.m && pattern.cols() == n + kkt.m,
+             "the pattern must be (n + m)×(n + m)");
+  std::vector<int> owner(static_cast<size_t>(n), -1);
+  for (int b = 0; b < nb; ++b)
+    for (int k = 0; k < kkt.blocks[static_cast<size_t>(b)].second; ++k) {
+      const int row = kkt.blocks[static_cast<size_t>(b)].first + k;
+      FTB_DEMAND(row >= 0 && row < n && owner[static_cast<size_t>(row)] < 0,
+                 "KktStructure blocks must not overlap and must lie inside S");
+      owner[static_cast<size_t>(row)] = b;
+    }
+  for (int row = 0; row < n; ++row)
+    FTB_DEMAND(owner[static_cast<size_t>(row)] >= 0,
+               "KktStructure blocks must cover every row of S");
+  std::vector<int> parent(static_cast<size_t>(nb));
+  for (int b = 0; b < nb; ++b)
+    parent[static_cast<size_t>(b)] = b;
+  auto find = [&](int b) {
+    while (parent[static_cast<size_t>(b)] != b) {
+      parent[static_cast<size_t>(b)] = parent[static_cast<size_t>(parent[static_cast<size_t>(b)])];
+      b = parent[static_cast<size_t>(b)];
+    }
+    return b;
+  };
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r) {
+      if (pattern(r, c) == 0.0) continue;
+      const int a = find(owner[static_cast<size_t>(r)]), b = find(owner[static_cast<size_t>(c)]);
+      // The smaller index as root: a group is then numbered by its first body.
+      if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<BodyGroup> groups;
+  std::vector<int> group_of(static_cast<size_t>(nb), -1);
+  for (int b = 0; b < nb; ++b) {
+    const int root = find(b);
+    if (group_of[static_cast<size_t>(root)] < 0) {
+      group_of[static_cast<size_t>(root)] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    BodyGroup& g = groups[static_cast<size_t>(group_of[static_cast<size_t>(root)])];
+    g.bodies.push_back(b);
+    const auto& [offset, size] = kkt.blocks[static_cast<size_t>(b)];
+    for (int k = 0; k < size; ++k)
+      g.rows.push_back(offset + k);
+  }
+  return groups;
+}
+
 class BlockSchurSolver final : public LinearSolver {
  public:
-  const char* name() const override { return "block Schur complement (bodies, then constraints)"; }
+  const char* name() const override {
+    return "block Schur complement (body groups, then constraints)";
+  }
 
   void analyze(const Eigen::MatrixXd& pattern, const KktStructure& kkt) override {
     kkt_ = kkt;
     const int n = kkt.n, m = kkt.m;
-    blocks_.clear();
-    for (const auto& b : kkt.blocks) {
-      Block blk;
-      blk.offset = b.first;
-      blk.size = b.second;
-      // The constraints that touch this body: their columns of B (rows of C) meet its rows.
+    groups_.clear();
+    for (BodyGroup& bg : groupBodies(pattern, kkt)) {
+      Group g;
+      g.rows = std::move(bg.rows);
+      g.size = static_cast<int>(g.rows.size());
+      g.offset = g.size > 0 ? g.rows.front() : 0;
+      g.contiguous = g.size == 0 || g.rows.back() - g.rows.front() + 1 == g.size;
+      // The constraints that touch this group: their columns of B (rows of C) meet its rows.
       for (int k = 0; k < m; ++k)
-        if (pattern.block(b.first, n + k, b.second, 1).cwiseAbs().sum() != 0.0 ||
-            pattern.block(n + k, b.first, 1, b.second).cwiseAbs().sum() != 0.0)
-          blk.cols.push_back(k);
-      const size_t d = static_cast<size_t>(b.second), c = blk.cols.size();
-      blk.S.assign(d * d, 0.0);
-      blk.work.assign(d * d, 0.0);
-      blk.Sinv.assign(d * d, 0.0);
-      blk.B.assign(d * c, 0.0);
-      blk.Y.assign(d * c, 0.0);
-      blk.C.assign(c * d, 0.0);
-      blk.CY.assign(c * c, 0.0);
-      blk.t.assign(d, 0.0);
-      blk.xc.assign(c, 0.0);
-      blocks_.push_back(std::move(blk));
+        for (const int r : g.rows)
+          if (pattern(r, n + k) != 0.0 || pattern(n + k, r) != 0.0) {
+            g.cols.push_back(k);
+            break;
+          }
+      const size_t d = static_cast<size_t>(g.size), c = g.cols.size();
+      g.S.assign(d * d, 0.0);
+      g.work.assign(d * d, 0.0);
+      g.Sinv.assign(d * d, 0.0);
+      g.B.assign(d * c, 0.0);
+      g.Y.assign(d * c, 0.0);
+      g.C.assign(c * d, 0.0);
+      g.CY.assign(c * c, 0.0);
+      g.t.assign(d, 0.0);
+      g.xb.assign(d, 0.0);
+      g.xc.assign(c, 0.0);
+      groups_.push_back(std::move(g));
     }
     z_.resize(m);
     x2_.setZero(m);
@@ -159,30 +233,33 @@ class BlockSchurSolver final : public LinearSolver {
     const int n = kkt_.n, m = kkt_.m;
     RowMatrix& Z = z_.matrix();
     Z = A.bottomRightCorner(m, m);
-    for (Block& b : blocks_) {
-      const int d = b.size;
-      // The body block is often unchanged between factorisations (a rigid body's mass matrix in
-      // the projection): keep its inverse then.
-      bool same = b.valid;
+    for (Group& g : groups_) {
+      const int d = g.size;
+      const int* rows = g.rows.data();
+      // The group block is often unchanged between factorisations (a rigid body's mass matrix
+      // in the projection): keep its inverse then.
+      bool same = g.valid;
       for (int i = 0; i < d && same; ++i)
         for (int j = 0; j < d; ++j)
-          if (b.S[static_cast<size_t>(i * d + j)] != A(b.offset + i, b.offset + j)) {
+          if (g.S[static_cast<size_t>(i * d + j)] != A(rows[i], rows[j])) {
             same = false;
             break;
           }
       if (!same) {
         for (int i = 0; i < d; ++i)
           for (int j = 0; j < d; ++j) {
-            b.S[static_cast<size_t>(i * d + j)] = A(b.offset + i, b.offset + j);
-            b.work[static_cast<size_t>(i * d + j)] = b.S[static_cast<size_t>(i * d + j)];
+            g.S[static_cast<size_t>(i * d + j)] = A(rows[i], rows[j]);
+            g.work[static_cast<size_t>(i * d + j)] = g.S[static_cast<size_t>(i * d + j)];
           }
-        b.valid = invertSmall(d, b.work.data(), b.Sinv.data());
-        if (!b.valid) return false;
+        g.valid = invertSmall(d, g.work.data(), g.Sinv.data());
+        if (!g.valid) return false;
       }
-      if (d == 6)
-        formSchurBlock<6>(b, A, n, Z);
+      if (g.fast())
+        formSchurBlock<6, false>(g, A, n, Z);
+      else if (g.size == 12)
+        formSchurBlock<12, true>(g, A, n, Z);
       else
-        formSchurBlock<Eigen::Dynamic>(b, A, n, Z);
+        formSchurBlock<Eigen::Dynamic, true>(g, A, n, Z);
     }
     return z_.factorize();
   }
@@ -190,32 +267,42 @@ class BlockSchurSolver final : public LinearSolver {
   void solveInPlace(Eigen::Ref<Eigen::VectorXd> x) override {
     const int m = kkt_.m;
     x2_ = x.tail(m);
-    for (Block& b : blocks_) {
-      if (b.size == 6)
-        forwardBlock<6>(b, x);
+    for (Group& g : groups_) {
+      if (g.fast())
+        forwardBlock<6, false>(g, x);
+      else if (g.size == 12)
+        forwardBlock<12, true>(g, x);
       else
-        forwardBlock<Eigen::Dynamic>(b, x);
+        forwardBlock<Eigen::Dynamic, true>(g, x);
     }
     z_.solveInPlace(x2_);
-    for (Block& b : blocks_) {
-      if (b.size == 6)
-        backBlock<6>(b, x);
+    for (Group& g : groups_) {
+      if (g.fast())
+        backBlock<6, false>(g, x);
+      else if (g.size == 12)
+        backBlock<12, true>(g, x);
       else
-        backBlock<Eigen::Dynamic>(b, x);
+        backBlock<Eigen::Dynamic, true>(g, x);
     }
     x.tail(m) = x2_;
   }
 
  private:
-  /// One body's diagonal block, row-major.
-  struct Block {
+  /// One group's diagonal block of S (the rows `rows`, not necessarily contiguous), row-major.
+  struct Group {
+    std::vector<int> rows;  ///< rows (= columns) of S in the group, ascending
     int offset = 0, size = 0;
-    std::vector<int> cols;  ///< constraints touching this body
-    std::vector<double> S, work, Sinv, B, Y, C, CY, t, xc;
+    bool contiguous = true;  ///< rows = offset … offset + size − 1
+    std::vector<int> cols;   ///< constraints touching the group
+    std::vector<double> S, work, Sinv, B, Y, C, CY, t, xb, xc;
     bool valid = false;  ///< Sinv is the inverse of S
+    /// A single rigid body (or any contiguous 6-row group): fixed-size products, no gather.
+    bool fast() const { return size == 6 && contiguous; }
   };
 
-  // Row-major views of a block's buffers; D = 6 (rigid bodies) lets Eigen unroll the products.
+  // Row-major views of a group's buffers; D = 6 (a rigid body, read in place) and D = 12 (two
+  // coupled rigid bodies — a piston and the crank its gas force depends on — gathered through
+  // `rows`) let Eigen unroll the products (12: 5 % fewer instructions per step on fired.yaml).
   template <int D>
   using MatDD = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
   template <int D>
@@ -225,55 +312,77 @@ class BlockSchurSolver final : public LinearSolver {
   template <int D>
   using VecD = Eigen::Matrix<double, D, 1>;
 
-  /// Y = S⁻¹ B and C for the constraints touching the body, then Z −= C Y on their rows/columns.
-  template <int D>
-  static void formSchurBlock(Block& b, const Eigen::MatrixXd& A, int n, RowMatrix& Z) {
-    const int d = b.size, c = static_cast<int>(b.cols.size());
-    Eigen::Map<const MatDD<D>> Sinv(b.Sinv.data(), d, d);
-    Eigen::Map<MatDX<D>> Bm(b.B.data(), d, c), Y(b.Y.data(), d, c);
-    Eigen::Map<MatXD<D>> C(b.C.data(), c, d);
-    Eigen::Map<RowMatrix> CY(b.CY.data(), c, c);
+  /// Y = S⁻¹ B and C for the constraints touching the group, then Z −= C Y on their rows/columns.
+  template <int D, bool kGather>
+  static void formSchurBlock(Group& g, const Eigen::MatrixXd& A, int n, RowMatrix& Z) {
+    const int d = g.size, c = static_cast<int>(g.cols.size());
+    Eigen::Map<const MatDD<D>> Sinv(g.Sinv.data(), d, d);
+    Eigen::Map<MatDX<D>> Bm(g.B.data(), d, c), Y(g.Y.data(), d, c);
+    Eigen::Map<MatXD<D>> C(g.C.data(), c, d);
+    Eigen::Map<RowMatrix> CY(g.CY.data(), c, c);
     for (int j = 0; j < c; ++j) {
-      const int col = n + b.cols[static_cast<size_t>(j)];
-      Bm.col(j) = A.block(b.offset, col, d, 1);
-      C.row(j) = A.block(col, b.offset, 1, d);
+      const int col = n + g.cols[static_cast<size_t>(j)];
+      if constexpr (!kGather) {
+        Bm.col(j) = A.block(g.offset, col, d, 1);
+        C.row(j) = A.block(col, g.offset, 1, d);
+      } else {
+        for (int i = 0; i < d; ++i) {
+          const int r = g.rows[static_cast<size_t>(i)];
+          Bm(i, j) = A(r, col);
+          C(j, i) = A(col, r);
+        }
+      }
     }
     Y.noalias() = Sinv.lazyProduct(Bm);
     CY.noalias() = C.lazyProduct(Y);
     for (int i = 0; i < c; ++i) {
-      double* zi = &Z(b.cols[static_cast<size_t>(i)], 0);
+      double* zi = &Z(g.cols[static_cast<size_t>(i)], 0);
       for (int j = 0; j < c; ++j)
-        zi[b.cols[static_cast<size_t>(j)]] -= CY(i, j);
+        zi[g.cols[static_cast<size_t>(j)]] -= CY(i, j);
     }
   }
 
-  /// t = S⁻¹ x_b; x₂ −= C t.
-  template <int D>
-  void forwardBlock(Block& b, const Eigen::Ref<Eigen::VectorXd>& x) {
-    const int d = b.size, c = static_cast<int>(b.cols.size());
-    Eigen::Map<const MatDD<D>> Sinv(b.Sinv.data(), d, d);
-    Eigen::Map<const MatXD<D>> C(b.C.data(), c, d);
-    Eigen::Map<VecD<D>> t(b.t.data(), d);
-    Eigen::Map<Eigen::VectorXd> xc(b.xc.data(), c);
-    t.noalias() = Sinv.lazyProduct(x.segment(b.offset, d));
+  /// t = S⁻¹ x_g; x₂ −= C t.
+  template <int D, bool kGather>
+  void forwardBlock(Group& g, const Eigen::Ref<Eigen::VectorXd>& x) {
+    const int d = g.size, c = static_cast<int>(g.cols.size());
+    Eigen::Map<const MatDD<D>> Sinv(g.Sinv.data(), d, d);
+    Eigen::Map<const MatXD<D>> C(g.C.data(), c, d);
+    Eigen::Map<VecD<D>> t(g.t.data(), d);
+    Eigen::Map<Eigen::VectorXd> xc(g.xc.data(), c);
+    if constexpr (!kGather) {
+      t.noalias() = Sinv.lazyProduct(x.segment(g.offset, d));
+    } else {
+      Eigen::Map<VecD<D>> xb(g.xb.data(), d);
+      for (int i = 0; i < d; ++i)
+        xb[i] = x[g.rows[static_cast<size_t>(i)]];
+      t.noalias() = Sinv.lazyProduct(xb);
+    }
     xc.noalias() = C.lazyProduct(t);
     for (int j = 0; j < c; ++j)
-      x2_[b.cols[static_cast<size_t>(j)]] -= xc[j];
+      x2_[g.cols[static_cast<size_t>(j)]] -= xc[j];
   }
 
-  /// x_b = t − Y x₂ (on the body's constraints).
-  template <int D>
-  void backBlock(Block& b, Eigen::Ref<Eigen::VectorXd> x) {
-    const int d = b.size, c = static_cast<int>(b.cols.size());
-    Eigen::Map<const MatDX<D>> Y(b.Y.data(), d, c);
-    Eigen::Map<const VecD<D>> t(b.t.data(), d);
-    Eigen::Map<Eigen::VectorXd> xc(b.xc.data(), c);
+  /// x_g = t − Y x₂ (on the group's constraints).
+  template <int D, bool kGather>
+  void backBlock(Group& g, Eigen::Ref<Eigen::VectorXd> x) {
+    const int d = g.size, c = static_cast<int>(g.cols.size());
+    Eigen::Map<const MatDX<D>> Y(g.Y.data(), d, c);
+    Eigen::Map<const VecD<D>> t(g.t.data(), d);
+    Eigen::Map<Eigen::VectorXd> xc(g.xc.data(), c);
     for (int j = 0; j < c; ++j)
-      xc[j] = x2_[b.cols[static_cast<size_t>(j)]];
-    x.segment(b.offset, d).noalias() = t - Y.lazyProduct(xc);
+      xc[j] = x2_[g.cols[static_cast<size_t>(j)]];
+    if constexpr (!kGather) {
+      x.segment(g.offset, d).noalias() = t - Y.lazyProduct(xc);
+    } else {
+      Eigen::Map<VecD<D>> xb(g.xb.data(), d);
+      xb.noalias() = t - Y.lazyProduct(xc);
+      for (int i = 0; i < d; ++i)
+        x[g.rows[static_cast<size_t>(i)]] = xb[i];
+    }
   }
   KktStructure kkt_;
-  std::vector<Block> blocks_;
+  std::vector<Group> groups_;
   SmallLu z_;
   Eigen::VectorXd x2_;
 };
@@ -300,16 +409,12 @@ std::unique_ptr<LinearSolver> LinearSolver::make(Kind kind) {
 }
 
 LinearSolver::Kind LinearSolver::choose(const Eigen::MatrixXd& pattern, const KktStructure& kkt) {
-  // Bodies coupled only through constraints: block elimination wins at every size measured
-  // (tests/benchmarks/README.md). Otherwise dense LU for small systems, KLU above.
-  std::vector<int> owner(static_cast<size_t>(kkt.n), -1);
-  for (size_t b = 0; b < kkt.blocks.size(); ++b)
-    for (int k = 0; k < kkt.blocks[b].second; ++k)
-      owner[static_cast<size_t>(kkt.blocks[b].first + k)] = static_cast<int>(b);
-  for (int c = 0; c < kkt.n; ++c)
-    for (int r = 0; r < kkt.n; ++r)
-      if (pattern(r, c) != 0.0 && owner[static_cast<size_t>(r)] != owner[static_cast<size_t>(c)])
-        return kkt.n + kkt.m <= 200 ? Kind::kDense : Kind::kKlu;
+  // Bodies coupled only through constraints, or in small groups through force elements: block
+  // elimination wins (tests/benchmarks/README.md). Otherwise dense LU for small systems, KLU
+  // above.
+  for (const BodyGroup& g : groupBodies(pattern, kkt))
+    if (g.bodies.size() > 1 && static_cast<int>(g.rows.size()) > kMaxMergedGroupDofs)
+      return kkt.n + kkt.m <= 200 ? Kind::kDense : Kind::kKlu;
   return Kind::kBlockSchur;
 }
 

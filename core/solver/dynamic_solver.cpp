@@ -100,11 +100,10 @@ DynamicSolver::DynamicSolver(Mechanism& mechanism, SolverSettings settings, Solv
   kkt.m = m_;
   for (const BodySlot& s : bodies_)
     kkt.blocks.emplace_back(s.offset, s.dofs);
+  // An explicit choice is honoured: the block-Schur solver merges force-coupled bodies into
+  // groups, so it is exact for any pattern; `choose` only weighs speed (large merged groups).
   LinearSolver::Kind kind = settings_.linear_solver;
   if (kind == LinearSolver::Kind::kAuto) kind = LinearSolver::choose(pattern_, kkt);
-  // A block solver ignores inter-body blocks of S: only valid without them.
-  if (kind == LinearSolver::Kind::kBlockSchur && LinearSolver::choose(pattern_, kkt) != kind)
-    kind = LinearSolver::Kind::kDense;
   linear_ = LinearSolver::make(kind);
   linear_->analyze(pattern_, kkt);
   projector_ = LinearSolver::make(kind);

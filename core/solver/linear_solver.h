@@ -45,12 +45,18 @@ class LinearSolver {
   /// Sparse LU (SuiteSparse KLU), numeric refactorisation with the pivot order kept while it
   /// stays accurate.
   static std::unique_ptr<LinearSolver> klu();
-  /// Block elimination for saddle-point matrices whose S is block diagonal (bodies coupled only
-  /// through constraints): S_b⁻¹ per body, then the Schur complement Z = D − C S⁻¹ B (m×m,
-  /// dense LU); x₂ = Z⁻¹(b₂ − C S⁻¹ b₁), x₁ = S⁻¹(b₁ − B x₂). Entries of S outside its
-  /// diagonal blocks are ignored — `choose` only picks this solver when there are none.
+  /// Block elimination for saddle-point matrices (Benzi, Golub & Liesen, Acta Numerica 14, 2005,
+  /// §5): S is made block diagonal by merging bodies into groups — union-find over the
+  /// structural non-zeros of S between rows of different bodies (a force element coupling two
+  /// bodies, e.g. a gas force whose value depends on a crank joint) — so a group's rows are the
+  /// union of its bodies' rows, not necessarily contiguous. Then S_g⁻¹ per group (Gauss–Jordan)
+  /// and the Schur complement Z = D − C S⁻¹ B (m×m, dense LU); x₂ = Z⁻¹(b₂ − C S⁻¹ b₁),
+  /// x₁ = S⁻¹(b₁ − B x₂). Exact for any pattern (only entries outside the pattern, which must
+  /// be zero, are ignored); fast while the groups are small.
   static std::unique_ptr<LinearSolver> blockSchur();
-  /// The solver measured fastest for this structure (see tests/benchmarks/README.md).
+  /// The solver measured fastest for this structure (see tests/benchmarks/README.md): block
+  /// Schur when every group of coupled bodies is a single body (any size) or has at most 48
+  /// DOFs; otherwise dense LU up to 200 unknowns and KLU above.
   static Kind choose(const Eigen::MatrixXd& pattern, const KktStructure& kkt);
   static std::unique_ptr<LinearSolver> make(Kind kind);
 };

@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "crank_angle_force.h"
 #include "mechanism/joint_actuator.h"
 #include "mechanism/mechanism.h"
 #include "mechanism/point_to_point_force.h"
@@ -148,25 +149,35 @@ TEST_CASE(
 
 TEST_CASE(
     "Advancing the rigid slider-crank allocates nothing after the first step, with the dense, "
-    "KLU and block-Schur linear solvers",
+    "KLU and block-Schur linear solvers, also with a crank-angle-dependent piston force that "
+    "merges piston and crank into one non-contiguous block-Schur group",
     "[allocation]") {
-  for (auto kind : {mbs::LinearSolver::Kind::kDense, mbs::LinearSolver::Kind::kKlu,
-                    mbs::LinearSolver::Kind::kBlockSchur})
-    for (bool projection : {true, false}) {
-      test::SliderCrank sc = test::buildSliderCrank();
-      mbs::SolverSettings settings;
-      settings.linear_solver = kind;
-      settings.projection = projection;
-      settings.newton.matrix_updates = 1;
-      mbs::DynamicSolver solver(*sc.mech, settings);
-      REQUIRE(solver.initialize(0.0));
-      bool ok = false;
-      const long count = allocationsInSteps(solver, 5e-5, 100, ok);
-      INFO(solver.linearSolverName() << ", projection " << (projection ? "on" : "off") << ": "
-                                     << count << " allocations in 100 steps");
-      CHECK(ok);
-      CHECK(count == 0);
-    }
+  for (bool gas : {false, true})
+    for (auto kind : {mbs::LinearSolver::Kind::kDense, mbs::LinearSolver::Kind::kKlu,
+                      mbs::LinearSolver::Kind::kBlockSchur})
+      for (bool projection : {true, false}) {
+        test::SliderCrankData data;
+        test::SliderCrank sc = test::buildSliderCrank(data);
+        test::CrankAngleForce source(*sc.main_bearing, 2.0e4, 0.5, data.omega);
+        const double pin_x = data.r + data.l;
+        if (gas)
+          sc.mech->addForce(std::make_unique<mbs::PointToPointForce>(
+              "gas", *sc.piston, Vec3(pin_x, 0, 0), sc.mech->ground(), Vec3(pin_x + 0.05, 0, 0),
+              0.0, 0.0, -1.0, &source));
+        mbs::SolverSettings settings;
+        settings.linear_solver = kind;
+        settings.projection = projection;
+        settings.newton.matrix_updates = 1;
+        mbs::DynamicSolver solver(*sc.mech, settings);
+        REQUIRE(solver.initialize(0.0));
+        bool ok = false;
+        const long count = allocationsInSteps(solver, 5e-5, 100, ok);
+        INFO(solver.linearSolverName()
+             << (gas ? ", gas force" : "") << ", projection " << (projection ? "on" : "off") << ": "
+             << count << " allocations in 100 steps");
+        CHECK(ok);
+        CHECK(count == 0);
+      }
 }
 
 TEST_CASE(
@@ -174,11 +185,11 @@ TEST_CASE(
     "sensitivity allocates nothing after the first step",
     "[allocation]") {
   for (auto kind : {mbs::LinearSolver::Kind::kDense, mbs::LinearSolver::Kind::kKlu,
-                    mbs::LinearSolver::Kind::kAuto}) {
+                    mbs::LinearSolver::Kind::kBlockSchur}) {
     mbs::Mechanism mech;
     mech.setGravity(Vec3(0.0, -9.81, 0.0));
     // A crank on a revolute joint under a speed controller, and a pendulum hanging from it by
-    // a spring-damper (force elements couple the bodies: no block-Schur here).
+    // a spring-damper (the spring couples the bodies: block Schur merges them into one group).
     mbs::RigidBody& crank =
         mech.addRigidBody("crank", 1.0, Vec3::Zero(), Vec3(0.01, 0.01, 0.02).asDiagonal());
     mbs::Joint& bearing = mech.addJoint("bearing", mbs::JointType::kRevolute, crank, mech.ground(),
