@@ -124,13 +124,13 @@ bool invertSmall(int d, double* a, double* inv) {
 }
 
 // A merged group (two or more bodies coupled through S) above this many DOFs makes `choose`
-// fall back to dense LU / KLU. The group's Gauss–Jordan inverse and S_g⁻¹ B grow as d³ and d² c
-// and fill in whatever sparsity the coupling had, so the margin over the fallback shrinks with d:
-// on inline engines whose pistons' gas forces all depend on the crank (one group of crank and
-// pistons, tests/benchmarks/README.md) block Schur beat dense LU by 1.4× at 12 DOFs, 1.6× at 48
-// and only 1.08× at 66. 48 (eight rigid bodies) keeps a clear margin. Single bodies are exempt:
-// their block is what the solver was built for (a flexible body's modes) and was always accepted.
-constexpr int kMaxMergedGroupDofs = 48;
+// take KLU. The group's Gauss–Jordan inverse and S_g⁻¹ B grow as d³ and d² c and fill in
+// whatever sparsity the coupling had: on inline engines whose pistons' gas forces all depend on
+// the crank (one group of crank and pistons, tests/benchmarks/README.md) grouped block Schur
+// beats KLU at 12 DOFs (one cylinder: 22.1 vs 26.8 µs per step) and loses from 18 on (65 vs
+// 52); KLU beats dense LU at every size measured. Single bodies are exempt: their block is what
+// the solver was built for (a flexible body's modes) and was always accepted.
+constexpr int kMaxMergedGroupDofs = 12;
 
 /// Bodies of S that share a block: union-find over the structural non-zeros of the top-left
 /// n×n of `pattern` between rows of different bodies (kkt.blocks maps rows to bodies). Each group
@@ -409,12 +409,11 @@ std::unique_ptr<LinearSolver> LinearSolver::make(Kind kind) {
 }
 
 LinearSolver::Kind LinearSolver::choose(const Eigen::MatrixXd& pattern, const KktStructure& kkt) {
-  // Bodies coupled only through constraints, or in small groups through force elements: block
-  // elimination wins (tests/benchmarks/README.md). Otherwise dense LU for small systems, KLU
-  // above.
+  // Bodies coupled only through constraints, or in pairs through force elements: block
+  // elimination wins (tests/benchmarks/README.md). Larger coupled groups: KLU.
   for (const BodyGroup& g : groupBodies(pattern, kkt))
     if (g.bodies.size() > 1 && static_cast<int>(g.rows.size()) > kMaxMergedGroupDofs)
-      return kkt.n + kkt.m <= 200 ? Kind::kDense : Kind::kKlu;
+      return Kind::kKlu;
   return Kind::kBlockSchur;
 }
 

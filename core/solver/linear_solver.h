@@ -55,8 +55,8 @@ class LinearSolver {
   /// be zero, are ignored); fast while the groups are small.
   static std::unique_ptr<LinearSolver> blockSchur();
   /// The solver measured fastest for this structure (see tests/benchmarks/README.md): block
-  /// Schur when every group of coupled bodies is a single body (any size) or has at most 48
-  /// DOFs; otherwise dense LU up to 200 unknowns and KLU above.
+  /// Schur when every group of coupled bodies is a single body (any size) or has at most 12
+  /// DOFs (two rigid bodies, e.g. piston and crank coupled by a gas force); otherwise KLU.
   static Kind choose(const Eigen::MatrixXd& pattern, const KktStructure& kkt);
   static std::unique_ptr<LinearSolver> make(Kind kind);
 };

@@ -114,7 +114,7 @@ TEST_CASE(
   const std::vector<std::pair<int, int>> couplings = {{0, 3}, {6, 3}, {4, 5}, {8, 1}};
   for (const unsigned seed : {1u, 2u, 3u}) {
     RandomKkt r = randomKkt(sizes, couplings, 15, seed);
-    CHECK(mbs::LinearSolver::choose(r.pattern, r.kkt) == mbs::LinearSolver::Kind::kBlockSchur);
+    // Requested explicitly (choose takes KLU for groups above 12 DOFs: a speed choice).
     auto solver = mbs::LinearSolver::blockSchur();
     solver->analyze(r.pattern, r.kkt);
     std::mt19937 rng(100 + seed);
@@ -157,14 +157,16 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "LinearSolver::choose keeps block Schur for merged groups up to 48 DOFs and for single "
-    "bodies of any size, and falls back to dense LU for a larger merged group",
+    "LinearSolver::choose keeps block Schur for merged groups up to 12 DOFs and for single "
+    "bodies of any size, and takes KLU for a larger merged group",
     "[block_schur]") {
   using Kind = mbs::LinearSolver::Kind;
-  const RandomKkt eight = chain(8);  // one merged group of 48 DOFs
-  CHECK(mbs::LinearSolver::choose(eight.pattern, eight.kkt) == Kind::kBlockSchur);
+  const RandomKkt two = chain(2);  // one merged group of 12 DOFs: piston and crank
+  CHECK(mbs::LinearSolver::choose(two.pattern, two.kkt) == Kind::kBlockSchur);
+  const RandomKkt three = chain(3);  // 18 DOFs
+  CHECK(mbs::LinearSolver::choose(three.pattern, three.kkt) == Kind::kKlu);
   const RandomKkt nine = chain(9);  // 54 DOFs
-  CHECK(mbs::LinearSolver::choose(nine.pattern, nine.kkt) == Kind::kDense);
+  CHECK(mbs::LinearSolver::choose(nine.pattern, nine.kkt) == Kind::kKlu);
   const RandomKkt big_body = randomKkt({60, 6}, {}, 4, 11u);  // a flexible body of 60 DOFs
   CHECK(mbs::LinearSolver::choose(big_body.pattern, big_body.kkt) == Kind::kBlockSchur);
   const RandomKkt uncoupled = randomKkt(std::vector<int>(12, 6), {}, 12, 5u);
