@@ -7,6 +7,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "plugin_binding.h"
+#include "plugin_instance.h"
 #include "plugin_registry.h"
 #include "scenario_loader.h"
 
@@ -21,11 +22,13 @@ std::string count(size_t n, const char* singular, const char* plural) {
 }  // namespace
 
 int runCheck(const Args& args) {
-  CliArgs cli("check", "ftb check SCENARIO.yaml [--plugins DIR]...",
-              "Loads and validates a scenario (hosts/ftb/SCENARIO.md) and resolves every plugin\n"
-              "instance against the plugin folders: plugin ids, parameters, input ports and the\n"
-              "outputs other parts of the scenario read. Runs nothing. Exit 0 when the scenario\n"
-              "is valid (one summary line on stdout), 2 with one message on stderr when not.");
+  CliArgs cli(
+      "check", "ftb check SCENARIO.yaml [--plugins DIR]...",
+      "Loads and validates a scenario (hosts/ftb/SCENARIO.md) and resolves every plugin\n"
+      "instance against the plugin folders: plugin ids, parameters, input ports and the\n"
+      "outputs other parts of the scenario read; makes and destroys every instance, so a\n"
+      "plugin refuses its parameters here as in a run. Runs nothing. Exit 0 when the scenario\n"
+      "is valid (one summary line on stdout), 2 with one message on stderr when not.");
   cli.option("--plugins", "DIR", "plugin folder (or one .so), searched before FTB_PLUGIN_PATH",
              true);
   cli.positional("SCENARIO.yaml", 1, 1);
@@ -36,7 +39,10 @@ int runCheck(const Args& args) {
   // The registry is loaded even without plugin instances: a bad --plugins folder is bad input
   // for `ftb run` too, and check promises what run will accept.
   const PluginRegistry registry = PluginRegistry::fromSearchPath(cli.values("--plugins"));
-  bindPlugins(scenario, registry);
+  // Each instance is also made and destroyed, as `ftb run` makes it before anything runs: a
+  // plugin's own refusals (parameters that contradict each other) are bad input for check too.
+  for (const PluginBinding& b : bindPlugins(scenario, registry))
+    PluginInstance(b.plugin, b.spec->name.text, b.params, b.spec->name.where);
 
   std::printf("%s: OK \xE2\x80\x94 %s, %s, %s, %s, %s, %s\n", path.c_str(),
               count(scenario.parts.size(), "part", "parts").c_str(),

@@ -36,7 +36,13 @@ add_test(NAME ftb_check.bad_scenario_exits_2_with_one_error_line
                  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenarios/unknown_signal.yaml
                  -DEXIT=2 "-DEXPECT=unknown_signal.yaml:11:51: forces.drive.value: unknown signal 'startr_on' (did you mean 'starter_on'?)"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.cmake)
+add_test(NAME ftb_check.plugin_refusing_its_parameters_exits_2
+         COMMAND ${CMAKE_COMMAND} -DFTB=$<TARGET_FILE:ftb> -DPLUGINS=${FTB_PLUGIN_OUTPUT_DIR}
+                 -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/plugin_refuses_parameters.yaml
+                 -DEXIT=2 "-DEXPECT=plugin_refuses_parameters.yaml:9:3: plugin ftb.dyno_brake (brake): the plugin refused its parameters: end_speed must be below start_speed"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_test.cmake)
 set_tests_properties(ftb_check.valid_scenario_exits_0_with_one_summary_line
+                     ftb_check.plugin_refusing_its_parameters_exits_2
                      ftb_check.bad_scenario_exits_2_with_one_error_line
                      PROPERTIES LABELS unit)
 
