@@ -42,12 +42,13 @@ enum { OUT_OUTPUT, OUT_COUNT };
 
 static const ftb_param_desc_t ramp_limiter_params[P_COUNT] = {
     [P_RISING_RATE] = PS_REQUIRED_NUMBER_MIN(
-        "rising_rate", "signal/s", 0.0,
-        "Largest rate of increase of the output, in the input's SI unit per second; > 0."),
+        "rising_rate", FTB_UNIT_ANY, 0.0,
+        "Largest rate of increase of the output, in the input's SI unit per second (or with a "
+        "unit: \"2500 rpm/s\"); > 0."),
     [P_FALLING_RATE] = PS_REQUIRED_NUMBER_MIN(
-        "falling_rate", "signal/s", 0.0,
+        "falling_rate", FTB_UNIT_ANY, 0.0,
         "Largest rate of decrease of the output (a positive number), in the input's SI unit "
-        "per second; > 0."),
+        "per second (or with a unit); > 0."),
     [P_OUTPUT_MIN] = PS_NUMBER("output_min", FTB_UNIT_ANY, -1e30,
                                "Lower limit of the output (default -1e30: no limit)."),
     [P_OUTPUT_MAX] = PS_NUMBER("output_max", FTB_UNIT_ANY, 1e30,

@@ -159,3 +159,22 @@ TEST_CASE("The ramp limiter refuses rates that are not positive and crossed limi
           {{"rising_rate", "1"}, {"falling_rate", "1"}, {"output_min", "3"}, {"output_max", "2"}}),
       Contains("output_min") && Contains("output_max"));
 }
+
+TEST_CASE("The ramp limiter takes its rates with a unit, converted to SI per second",
+          "[ramp_limiter]") {
+  // A speed setpoint ramp written as an engine engineer writes it: 2500 rpm/s up, 600 rpm/s
+  // down, i.e. 2500*2pi/60 and 600*2pi/60 rad/s^2. The rates are generic (FTB_UNIT_ANY) like
+  // the signal; a rate in an unknown unit would be refused before anything runs.
+  PluginInstance lim = make(
+      rampLimiter(),
+      {{"rising_rate", "2500 rpm/s"}, {"falling_rate", "600 rpm/s"}, {"start_at_input", "false"}});
+  const size_t out = outputIndex(lim, "output");
+  const double rpm = M_PI / 30.0, h = 1e-3;
+  // One unit conversion, a product and a sum per step: a few ulps, 1e-12 relative is ample and
+  // far below a wrong factor (2 pi / 60 missing is a factor 10).
+  CHECK(step(lim, input(1e4, h)).outputs[out] == Approx(2500.0 * rpm * h).epsilon(1e-12));
+  CHECK(step(lim, input(-1e4, h)).outputs[out] ==
+        Approx((2500.0 - 600.0) * rpm * h).epsilon(1e-12));
+  CHECK_THAT(refusalOf(rampLimiter(), {{"rising_rate", "3 parsecs"}, {"falling_rate", "1"}}),
+             Contains("rising_rate"));
+}
