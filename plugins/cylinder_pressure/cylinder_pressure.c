@@ -178,9 +178,10 @@ static double n3_factor(const cp_instance_t* s, double rpm, double* dn3_drpm) {
 
 /* Whether going from cycle angle `prev` to `cur` (deg) crossed the latch angle moving forward.
  * A step never turns the crank by half a cycle, so a drop of more than 360 deg is the wrap at
- * 720 -> 0 and a smaller drop is the crank turning backwards. */
+ * 720 -> 0 and a smaller drop is the crank turning backwards; likewise a rise of more than 360
+ * deg is the crank turning backwards through 0 (e.g. 10 -> 710), not forwards through 180. */
 static int crossed_latch(double prev, double cur) {
-  if (cur >= prev) return prev < kLatchDeg && cur >= kLatchDeg;
+  if (cur >= prev) return cur - prev <= 0.5 * kCycleDeg && prev < kLatchDeg && cur >= kLatchDeg;
   if (prev - cur > 0.5 * kCycleDeg) return prev < kLatchDeg || cur >= kLatchDeg;
   return 0;
 }

@@ -249,3 +249,22 @@ TEST_CASE("cylinder_pressure refuses bad parameters naming them", "[plugins][cyl
   CHECK_THAT(refusalOf(cylinderPressure(), {{"mu3", "13 mm"}}), Contains("mu3"));
   CHECK_THAT(refusalOf(cylinderPressure(), {{"P4", "1"}}), Contains("P4"));
 }
+
+TEST_CASE(
+    "cylinder_pressure does not take a crank turning back through 0 deg for the 180 deg latch",
+    "[plugins][cylinder_pressure]") {
+  // A starter kick-back: the crank turns back from 10 to 710 deg (through the wrap at 0) and on
+  // again. Only a forward pass through 180 deg takes the ignition decision, so the cycle keeps
+  // firing through the rocking although the ignition input is already 0, and stops only at 180.
+  PluginInstance cp = make(cylinderPressure(), {});
+  const size_t c = outputIndex(cp, "combustion");
+  auto stepAt = [&](double theta_deg, double ignition) {
+    State s = at(theta_deg, 50, 1, ignition);
+    s.step_size_s = 1e-3;
+    return step(cp, s).outputs[c];
+  };
+  REQUIRE(stepAt(10, 1) == 1.0);  // the run's first cycle fires
+  for (double theta : {5.0, 0.5, 715.0, 710.0, 715.0, 0.5, 10.0, 100.0, 179.0})
+    CHECK(stepAt(theta, 0) == 1.0);
+  CHECK(stepAt(181, 0) == 0.0);  // the real start of compression latches the cut
+}
