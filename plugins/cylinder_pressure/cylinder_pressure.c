@@ -51,7 +51,8 @@
  * engine without losses (friction belongs to its own force element).
  *
  * Partials (used in the Newton matrix): dF/d crank angle = A dp/dtheta (the cycle angle moves
- * with the crank angle), dF/d crank speed = A P3 g dN3/drpm * 60/(2 pi) while the cycle fires.
+ * with the crank angle), dF/d crank speed = A P3 g dN3/drpm * 60/(2 pi) while the cycle fires,
+ * and of the output n3 dN3/drpm * 60/(2 pi) (0 where N3 is clamped at 0).
  *
  * State (the latched ignition, the cycle angle of the last step) advances only in commit().
  */
@@ -264,6 +265,7 @@ static ftb_status_t cp_evaluate(ftb_instance_t* instance, const ftb_context_t* c
   const int fires = fires_at(s, ctx);
   outputs[OUT_COMBUSTION] = fires;
   outputs[OUT_N3] = n3;
+  if (partials) partials->d_dcrank_speed[OUT_N3] = dn3_drpm * (60.0 / (2.0 * kPi));
   if (!ps_is_on(ctx->inputs[IN_ENABLE])) {
     outputs[OUT_PRESSURE] = 0.0;
     outputs[OUT_FORCE] = 0.0;

@@ -268,3 +268,30 @@ TEST_CASE(
     CHECK(stepAt(theta, 0) == 1.0);
   CHECK(stepAt(181, 0) == 0.0);  // the real start of compression latches the cut
 }
+
+TEST_CASE("cylinder_pressure hands the speed derivative of its n3 output to the host",
+          "[plugins][cylinder_pressure]") {
+  // N3 = 0.2 + 1.6e-4 rpm - 1e-8 rpm^2 + 1e-13 rpm^3: dN3/domega = (1.6e-4 - 2e-8 rpm +
+  // 3e-13 rpm^2) * 60/(2 pi), exact; also while not enabled (n3 is output then too), and 0
+  // where the fit is clamped at 0.
+  PluginInstance cp = make(cylinderPressure(), {{"n3_coeffs", "[0.2, 1.6e-4, -1e-8, 1e-13]"}});
+  const size_t n3 = outputIndex(cp, "n3");
+  // A cubic: the central difference is exact up to c3 dw^2 (1e-17 here) and the rounding of
+  // N3 ~ 1 (a few ulps) over 2 dw = 2e-3 rad/s, i.e. ~5e-13 absolute against derivatives of
+  // 4e-5 to 1.5e-3 per rad/s: 1e-12 absolute. A missing partial (0) is off by all of it.
+  constexpr double kFdMargin = 1e-12;
+  for (double rpm : {1000.0, 9000.0, 14500.0}) {
+    for (double enable : {1.0, 0.0}) {
+      const double w = rpmToRad(rpm), dw = 1e-3;
+      const double exact = (1.6e-4 - 2e-8 * rpm + 3e-13 * rpm * rpm) * 60 / (2 * kPi);
+      const double fd = (evaluate(cp, at(373, w + dw, enable)).outputs[n3] -
+                         evaluate(cp, at(373, w - dw, enable)).outputs[n3]) /
+                        (2 * dw);
+      INFO(rpm << " r/min, enable " << enable);
+      CHECK(evaluate(cp, at(373, w, enable)).d_dspeed[n3] == Approx(exact).epsilon(kFormulaTol));
+      CHECK(fd == Approx(exact).epsilon(0).margin(kFdMargin));
+    }
+  }
+  PluginInstance neg = make(cylinderPressure(), {{"n3_coeffs", "[1, -1e-4]"}});
+  CHECK(evaluate(neg, at(373, rpmToRad(12000))).d_dspeed[outputIndex(neg, "n3")] == 0.0);
+}
