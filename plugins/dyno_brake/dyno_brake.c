@@ -39,8 +39,11 @@
  *
  * Input `enable` (0/1, default 1): below 0.5 the brake is open, T = P = 0, and commit resets the
  * PID and the profile clock, so that the next enable starts cleanly (profile from start_speed).
+ * A non-finite `enable` or crank speed makes evaluate() and commit() fail with FTB_STATUS_ERROR
+ * naming it (NaN would otherwise read as "open"); nothing is committed.
  * State advances ONLY in commit(); evaluate() is a pure function of the committed state and ctx.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -117,6 +120,7 @@ static const ftb_port_desc_t dyno_outputs[OUT_COUNT] = {
 };
 
 typedef struct dyno_brake {
+  const ftb_host_t* host;
   dyno_mode_t mode;
   double damping;
   double target_speed, start_speed, end_speed, duration;
@@ -260,6 +264,7 @@ static ftb_status_t dyno_create(const ftb_plugin_t* plugin, const ftb_host_t* ho
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->mode = mode;
   s->damping = params[P_DAMPING].as.number > 0.0
                    ? params[P_DAMPING].as.number
@@ -283,10 +288,28 @@ static void dyno_destroy(ftb_instance_t* instance) {
   free(instance);
 }
 
+/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
+ * must not reach the outputs nor the committed state, and NaN must not read as a 0 switch. */
+static ftb_status_t dyno_finite_inputs(const ftb_host_t* host, const ftb_context_t* ctx) {
+  uint32_t k;
+  for (k = 0; k < ctx->input_count; ++k)
+    if (!isfinite(ctx->inputs[k])) {
+      ps_set_errorf(host, "input '%s' is not finite (%g)", dyno_inputs[k].name, ctx->inputs[k]);
+      return FTB_STATUS_ERROR;
+    }
+  if (!isfinite(ctx->crank_speed_rad_s)) {
+    ps_set_errorf(host, "crank speed is not finite (%g)", ctx->crank_speed_rad_s);
+    return FTB_STATUS_ERROR;
+  }
+  return FTB_STATUS_OK;
+}
+
 static ftb_status_t dyno_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,
                                   double* outputs, ftb_partials_t* partials) {
   dyno_step_t st;
   int k;
+  if (dyno_finite_inputs(((const dyno_brake_t*)instance)->host, ctx) != FTB_STATUS_OK)
+    return FTB_STATUS_ERROR;
   dyno_law((const dyno_brake_t*)instance, ctx, &st);
   for (k = 0; k < OUT_COUNT; ++k) {
     outputs[k] = st.out[k];
@@ -298,6 +321,7 @@ static ftb_status_t dyno_evaluate(ftb_instance_t* instance, const ftb_context_t*
 static ftb_status_t dyno_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   dyno_brake_t* s = (dyno_brake_t*)instance;
   dyno_step_t st;
+  if (dyno_finite_inputs(s->host, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   if (!enabled(ctx)) {
     ps_pid_reset(&s->pid_state);
     s->latched = 0;

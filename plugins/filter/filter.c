@@ -36,6 +36,8 @@
  * evaluate at t0) the output is that steady value for the current input. With h = 0 the state
  * holds.
  *
+ * A non-finite input makes evaluate() and commit() fail with FTB_STATUS_ERROR naming it.
+ *
  * State advances ONLY in commit(); evaluate() is pure. No allocation after create().
  */
 #include <math.h>
@@ -74,6 +76,7 @@ static const ftb_port_desc_t filter_outputs[OUT_COUNT] = {
 typedef enum { LOWPASS1, HIGHPASS1, LOWPASS2, HIGHPASS2 } filter_type_t;
 
 typedef struct filter {
+  const ftb_host_t* host;
   filter_type_t type;
   double omega_rad_s; /* 2*pi*cutoff_frequency */
   double zeta;
@@ -117,6 +120,7 @@ static ftb_status_t filter_create(const ftb_plugin_t* plugin, const ftb_host_t* 
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->type = filter_types[found].type;
   s->omega_rad_s = 2.0 * FILTER_PI * params[P_CUTOFF].as.number;
   s->zeta = params[P_DAMPING].as.number;
@@ -161,11 +165,21 @@ static double filter_step(const filter_t* s, double u, double h, double* p, doub
   return 0.0;
 }
 
+/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
+ * must not reach the output nor the committed state. */
+static ftb_status_t filter_finite_input(const filter_t* s, const ftb_context_t* ctx) {
+  if (isfinite(ctx->inputs[IN_INPUT])) return FTB_STATUS_OK;
+  ps_set_errorf(s->host, "input '%s' is not finite (%g)", filter_inputs[IN_INPUT].name,
+                ctx->inputs[IN_INPUT]);
+  return FTB_STATUS_ERROR;
+}
+
 static ftb_status_t filter_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,
                                     double* outputs, ftb_partials_t* partials) {
   const filter_t* s = (const filter_t*)instance;
   double p, q;
   (void)partials;
+  if (filter_finite_input(s, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   outputs[OUT_OUTPUT] = filter_step(s, ctx->inputs[IN_INPUT], ctx->step_size_s, &p, &q);
   return FTB_STATUS_OK;
 }
@@ -174,6 +188,7 @@ static ftb_status_t filter_commit(ftb_instance_t* instance, const ftb_context_t*
   filter_t* s = (filter_t*)instance;
   double p, q;
   const double u = ctx->inputs[IN_INPUT];
+  if (filter_finite_input(s, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   (void)filter_step(s, u, ctx->step_size_s, &p, &q);
   s->p = p;
   s->q = q;

@@ -32,8 +32,12 @@
  * declared FTB_UNIT_ANY: any signal may be wired, and a gain may be written with its unit
  * ("3 N*m/(rad/s)"), converted to SI.
  *
+ * A non-finite input (or crank speed with measure: crank_speed) makes evaluate() and commit()
+ * fail with FTB_STATUS_ERROR naming it; nothing is committed.
+ *
  * State advances ONLY in commit(); evaluate() is pure. No allocation after create().
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -86,6 +90,7 @@ static const ftb_port_desc_t pid_outputs[OUT_COUNT] = {
 };
 
 typedef struct pid {
+  const ftb_host_t* host;
   ps_pid_t law;
   int measure_crank_speed;
   ps_pid_state_t state; /* committed */
@@ -121,6 +126,7 @@ static ftb_status_t pid_create(const ftb_plugin_t* plugin, const ftb_host_t* hos
   s->law.tf_s = params[P_TF].as.number;
   s->law.u_min = params[P_OUTPUT_MIN].as.number;
   s->law.u_max = params[P_OUTPUT_MAX].as.number;
+  s->host = host;
   s->measure_crank_speed = crank;
   ps_pid_reset(&s->state);
   *out = (ftb_instance_t*)s;
@@ -129,6 +135,23 @@ static ftb_status_t pid_create(const ftb_plugin_t* plugin, const ftb_host_t* hos
 
 static void pid_destroy(ftb_instance_t* instance) {
   free(instance);
+}
+
+/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
+ * must not reach the outputs nor the committed state, and NaN must not read as a 0 switch. */
+static ftb_status_t pid_finite_inputs(const ftb_host_t* host, const ftb_context_t* ctx,
+                                      int reads_crank_speed) {
+  uint32_t k;
+  for (k = 0; k < ctx->input_count; ++k)
+    if (!isfinite(ctx->inputs[k])) {
+      ps_set_errorf(host, "input '%s' is not finite (%g)", pid_inputs[k].name, ctx->inputs[k]);
+      return FTB_STATUS_ERROR;
+    }
+  if (reads_crank_speed && !isfinite(ctx->crank_speed_rad_s)) {
+    ps_set_errorf(host, "crank speed is not finite (%g)", ctx->crank_speed_rad_s);
+    return FTB_STATUS_ERROR;
+  }
+  return FTB_STATUS_OK;
 }
 
 static double measurement(const pid_block_t* s, const ftb_context_t* ctx) {
@@ -153,6 +176,8 @@ static ftb_status_t pid_evaluate(ftb_instance_t* instance, const ftb_context_t* 
                                  double* outputs, ftb_partials_t* partials) {
   const pid_block_t* s = (const pid_block_t*)instance;
   ps_pid_result_t r;
+  if (pid_finite_inputs(s->host, ctx, s->measure_crank_speed) != FTB_STATUS_OK)
+    return FTB_STATUS_ERROR;
   if (!ps_is_on(ctx->inputs[IN_ENABLE])) {
     outputs[OUT_OUTPUT] = 0.0; /* partials stay zero (the host zeroed them) */
     return FTB_STATUS_OK;
@@ -166,6 +191,8 @@ static ftb_status_t pid_evaluate(ftb_instance_t* instance, const ftb_context_t* 
 static ftb_status_t pid_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   pid_block_t* s = (pid_block_t*)instance;
   ps_pid_result_t r;
+  if (pid_finite_inputs(s->host, ctx, s->measure_crank_speed) != FTB_STATUS_OK)
+    return FTB_STATUS_ERROR;
   if (!ps_is_on(ctx->inputs[IN_ENABLE])) {
     ps_pid_reset(&s->state);
     return FTB_STATUS_OK;

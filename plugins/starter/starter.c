@@ -51,9 +51,13 @@
  * measured crank speed — so that a later enable ramps from wherever the crank is (bumpless
  * re-engagement). The energy is kept (it counts since the start of the run).
  *
+ * A non-finite `enable` or crank speed makes evaluate() and commit() fail with FTB_STATUS_ERROR
+ * naming it (NaN would otherwise read as "disengaged"); nothing is committed.
+ *
  * State (r, PID state, P_n, E_n) advances ONLY in commit(); evaluate() is a pure function of the
  * committed state and ctx.
  */
+#include <math.h>
 #include <stdlib.h>
 
 #include "ftb_plugin.h"
@@ -144,6 +148,7 @@ static const ftb_port_desc_t starter_outputs[OUT_COUNT] = {
 };
 
 typedef struct starter {
+  const ftb_host_t* host;
   double target_speed, ramp_rate, max_torque, min_torque;
   double gear_ratio, kt, ke, resistance, supply_voltage;
   ps_pid_t pid; /* gains; the limits are set per evaluation from the voltage limit */
@@ -264,6 +269,7 @@ static ftb_status_t starter_create(const ftb_plugin_t* plugin, const ftb_host_t*
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->target_speed = params[P_TARGET_SPEED].as.number;
   s->ramp_rate = params[P_RAMP_RATE].as.number;
   s->max_torque = params[P_MAX_TORQUE].as.number;
@@ -287,10 +293,28 @@ static void starter_destroy(ftb_instance_t* instance) {
   free(instance);
 }
 
+/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
+ * must not reach the outputs nor the committed state, and NaN must not read as a 0 switch. */
+static ftb_status_t starter_finite_inputs(const ftb_host_t* host, const ftb_context_t* ctx) {
+  uint32_t k;
+  for (k = 0; k < ctx->input_count; ++k)
+    if (!isfinite(ctx->inputs[k])) {
+      ps_set_errorf(host, "input '%s' is not finite (%g)", starter_inputs[k].name, ctx->inputs[k]);
+      return FTB_STATUS_ERROR;
+    }
+  if (!isfinite(ctx->crank_speed_rad_s)) {
+    ps_set_errorf(host, "crank speed is not finite (%g)", ctx->crank_speed_rad_s);
+    return FTB_STATUS_ERROR;
+  }
+  return FTB_STATUS_OK;
+}
+
 static ftb_status_t starter_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,
                                      double* outputs, ftb_partials_t* partials) {
   starter_step_t st;
   int k;
+  if (starter_finite_inputs(((const starter_t*)instance)->host, ctx) != FTB_STATUS_OK)
+    return FTB_STATUS_ERROR;
   starter_law((const starter_t*)instance, ctx, &st);
   for (k = 0; k < OUT_COUNT; ++k) {
     outputs[k] = st.out[k];
@@ -302,6 +326,7 @@ static ftb_status_t starter_evaluate(ftb_instance_t* instance, const ftb_context
 static ftb_status_t starter_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   starter_t* s = (starter_t*)instance;
   starter_step_t st;
+  if (starter_finite_inputs(s->host, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   starter_law(s, ctx, &st);
   if (enabled(ctx))
     ps_pid_commit(&s->pid_state, &st.pid, st.reference, ctx->crank_speed_rad_s);

@@ -31,6 +31,8 @@
  * evaluate at t0) the output is that of the initial state for the current input. With h = 0
  * the state holds.
  *
+ * A non-finite input makes evaluate() and commit() fail with FTB_STATUS_ERROR naming it.
+ *
  * State advances ONLY in commit(); evaluate() is pure. No allocation after create().
  */
 #include <math.h>
@@ -226,12 +228,22 @@ static ftb_status_t singular(const transfer_function_t* s, double h) {
   return FTB_STATUS_ERROR;
 }
 
+/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
+ * must not reach the output nor the committed state. */
+static ftb_status_t tf_finite_input(const transfer_function_t* s, const ftb_context_t* ctx) {
+  if (isfinite(ctx->inputs[IN_INPUT])) return FTB_STATUS_OK;
+  ps_set_errorf(s->host, "input '%s' is not finite (%g)", tf_inputs[IN_INPUT].name,
+                ctx->inputs[IN_INPUT]);
+  return FTB_STATUS_ERROR;
+}
+
 static ftb_status_t tf_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx, double* outputs,
                                 ftb_partials_t* partials) {
   const transfer_function_t* s = (const transfer_function_t*)instance;
   double x[TF_MAX_ORDER];
   const double u = ctx->inputs[IN_INPUT];
   (void)partials;
+  if (tf_finite_input(s, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   if (!tf_step(s, u, ctx->step_size_s, x)) return singular(s, ctx->step_size_s);
   outputs[OUT_OUTPUT] = tf_output(s, x, u);
   return FTB_STATUS_OK;
@@ -242,6 +254,7 @@ static ftb_status_t tf_commit(ftb_instance_t* instance, const ftb_context_t* ctx
   double x[TF_MAX_ORDER];
   const double u = ctx->inputs[IN_INPUT];
   int k;
+  if (tf_finite_input(s, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
   if (!tf_step(s, u, ctx->step_size_s, x)) return singular(s, ctx->step_size_s);
   for (k = 0; k < s->n; ++k)
     s->x[k] = x[k];

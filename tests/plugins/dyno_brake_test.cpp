@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "crank_plant_support.h"
+#include "nonfinite_input_support.h"
 #include "shipped_plugin_support.h"
 
 using namespace ftb::host;
@@ -318,5 +319,30 @@ TEST_CASE("dyno_brake refuses missing, contradictory and misplaced parameters na
   for (const auto& [params, text] : cases) {
     INFO(text);
     CHECK_THAT(refusalOf(dyno(), params), Contains(text));
+  }
+}
+
+TEST_CASE(
+    "dyno_brake fails naming a non-finite enable or crank speed instead of returning NaN or 0",
+    "[plugins][dyno_brake]") {
+  // A NaN enable used to read as "open": no torque and a reset of the PID and profile clock.
+  for (const Params& params : std::vector<Params>{{{"damping", "0.03"}},
+                                                  {{"mode", "speed"}, {"target_speed", "800"}},
+                                                  {{"mode", "profile"},
+                                                   {"start_speed", "1500"},
+                                                   {"end_speed", "800"},
+                                                   {"duration", "0.8"}}}) {
+    INFO("parameters " << params.front().first << " " << params.front().second);
+    PluginInstance inst = make(dyno(), params);
+    State s;
+    s.inputs.assign(1, 1.0);
+    s.step_size_s = 1e-3;
+    for (int n = 1; n <= 10; ++n) {
+      s.time_s = n * 1e-3;
+      s.crank_speed_rad_s = 850.0 + n;
+      step(inst, s);
+    }
+    s.time_s += 1e-3;
+    requireNonFiniteRefused(inst, s, true);
   }
 }

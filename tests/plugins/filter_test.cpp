@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "nonfinite_input_support.h"
 #include "signal_run_support.h"
 
 using namespace ftb::host;
@@ -212,4 +213,12 @@ TEST_CASE("filter refuses an unknown type and a zero cut-off or damping naming t
              Contains("damping_ratio must be > 0"));
   CHECK_THAT(refusalOf(filterPlugin(), {{"type", "lowpass2"}}),
              Contains("missing required parameter 'cutoff_frequency'"));
+}
+
+TEST_CASE("filter fails naming a non-finite input instead of returning NaN", "[plugins][filter]") {
+  for (const std::string& type : kTypes) {
+    INFO("type " << type);
+    PluginInstance f = makeFilter(type, 10.0);
+    requireNonFiniteRefused(f, primedSignalState(f), false);
+  }
 }

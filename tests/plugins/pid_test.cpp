@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "nonfinite_input_support.h"
 #include "shipped_plugin_support.h"
 
 using namespace ftb::host;
@@ -290,4 +291,23 @@ TEST_CASE("pid refuses contradicting limits and an unknown measure naming the pa
              Contains("output_min (2) must be smaller than output_max (2)"));
   CHECK_THAT(refusalOf(pidPlugin(), {{"derivative_filter_time", "-1"}}),
              Contains("derivative_filter_time"));
+}
+
+TEST_CASE("pid fails naming a non-finite input or crank speed instead of returning NaN or 0",
+          "[plugins][pid]") {
+  // A NaN enable used to read as "off" (output 0, state reset), a NaN setpoint gave NaN.
+  for (const char* measure : {"input", "crank_speed"}) {
+    INFO("measure " << measure);
+    PluginInstance pid = makePid({{"kp", "0.5"}, {"ki", "4"}, {"measure", measure}});
+    State s;
+    s.step_size_s = 1e-3;
+    s.crank_speed_rad_s = 0.8;
+    for (int n = 1; n <= 10; ++n) {  // a committed integral the failures must not touch
+      s.time_s = n * 1e-3;
+      s.inputs = inputs(pid, {1.0, 0.8});
+      step(pid, s);
+    }
+    s.time_s += 1e-3;
+    requireNonFiniteRefused(pid, s, std::string(measure) == "crank_speed");
+  }
 }

@@ -12,6 +12,7 @@
 #include "bench_run.h"
 #include "bench_test_support.h"
 #include "crank_plant_support.h"
+#include "nonfinite_input_support.h"
 #include "plugin_binding.h"
 #include "plugin_registry.h"
 #include "scenario_loader.h"
@@ -486,4 +487,20 @@ TEST_CASE(
   INFO("drawn " << t.rows.back()[ce] << " J, kinetic " << kinetic << " J, copper " << copper
                 << " J");
   CHECK(t.rows.back()[ce] == Approx(kinetic + copper).epsilon(kEnergyBalance));
+}
+
+TEST_CASE("starter fails naming a non-finite enable or crank speed instead of returning NaN or 0",
+          "[plugins][starter]") {
+  // A NaN enable used to read as "disengaged": zero torque and a controller reset, silently.
+  PluginInstance inst = make(starter(), {{"target_speed", "100"}});
+  State s;
+  s.inputs.assign(1, 1.0);
+  s.step_size_s = 1e-3;
+  for (int n = 1; n <= 10; ++n) {
+    s.time_s = n * 1e-3;
+    s.crank_speed_rad_s = 5.0 * n;
+    step(inst, s);
+  }
+  s.time_s += 1e-3;
+  requireNonFiniteRefused(inst, s, true);
 }

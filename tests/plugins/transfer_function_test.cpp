@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "nonfinite_input_support.h"
 #include "signal_run_support.h"
 
 using namespace ftb::host;
@@ -218,4 +219,10 @@ TEST_CASE(
              Contains("missing required parameter 'denominator'"));
   CHECK_THAT(refusalOf(tfPlugin(), {{"numerator", "[]"}, {"denominator", "[1]"}}),
              Contains("numerator"));
+}
+
+TEST_CASE("transfer_function fails naming a non-finite input instead of returning NaN",
+          "[plugins][transfer_function]") {
+  PluginInstance tf = makeTf({1.0, 2.0}, {1.0, 3.0, 100.0});
+  requireNonFiniteRefused(tf, primedSignalState(tf), false);
 }
