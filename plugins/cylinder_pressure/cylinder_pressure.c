@@ -22,7 +22,9 @@
  * (above the crankcase), the piston force is F = p * piston_area [N], positive pushing the piston
  * away from the cylinder head (towards the crank). The curve is continuous with zero slope at
  * mu3; at 180, 540 and 720 deg it jumps by the bumps' tails (the paper's piecewise definition):
- * with the defaults below by at most 0.6 kPa (2.6 N).
+ * with the defaults below by +0.56 kPa at 180, +0.44 kPa at 540 and -1.0 kPa at 720 -> 0 (from
+ * the exhaust tail P2 g2(720) = +0.44 kPa to the intake tail P1 g1(0) = -0.56 kPa), i.e. at most
+ * 4.6 N on the piston.
  *
  * Defaults: the paper's P3 = 11.5 MPa at mu3 = 373 deg (13 deg ATDC), n = 6, P3_limited =
  * 1.2 MPa, piston area 4633 mm^2; our choices where the paper gives no value: P1 = -50 kPa at

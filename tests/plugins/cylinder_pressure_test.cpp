@@ -295,3 +295,26 @@ TEST_CASE("cylinder_pressure hands the speed derivative of its n3 output to the 
   PluginInstance neg = make(cylinderPressure(), {{"n3_coeffs", "[1, -1e-4]"}});
   CHECK(evaluate(neg, at(373, rpmToRad(12000))).d_dspeed[outputIndex(neg, "n3")] == 0.0);
 }
+
+TEST_CASE("cylinder_pressure jumps at 180, 540 and 720 deg by the bump tails its header states",
+          "[plugins][cylinder_pressure]") {
+  // The piecewise curve is discontinuous where the regions meet; the header quotes the jumps
+  // with the defaults. Closed form: the tails P g(edge) of the two bumps meeting there (the
+  // combustion bump's tails at 180 and 540 are below 1e-6 Pa).
+  PluginInstance cp = make(cylinderPressure(), {});
+  const size_t p = outputIndex(cp, "cylinder_pressure"), f = outputIndex(cp, "piston_force");
+  const double tail = std::exp(-0.5 * 3.0 * 3.0);  // 90 deg = 3 sigma from mu1 and from mu2
+  struct Edge {
+    double before, after, jump_pa;
+  };
+  // 1e-9 deg either side: the curve moves by < 1e-3 Pa there (slopes < 1e6 Pa/rad).
+  constexpr double kSide = 1e-9, kJumpTol = 1e-3;
+  for (const Edge& e :
+       {Edge{180 - kSide, 180 + kSide, 50e3 * tail}, Edge{540 - kSide, 540 + kSide, 40e3 * tail},
+        Edge{720 - kSide, kSide, -90e3 * tail}}) {
+    INFO("edge before " << e.before);
+    const Evaluation a = evaluate(cp, at(e.before, 900)), b = evaluate(cp, at(e.after, 900));
+    CHECK(b.outputs[p] - a.outputs[p] == Approx(e.jump_pa).margin(kJumpTol));
+    CHECK(std::abs(b.outputs[f] - a.outputs[f]) <= 4.64);  // "at most 4.6 N"
+  }
+}
