@@ -58,7 +58,8 @@ static const ftb_param_desc_t filter_params[P_COUNT] = {
               "damping_ratio)."),
     PS_REQUIRED_NUMBER_MIN("cutoff_frequency", "Hz", 0.0,
                            "Cut-off (corner) frequency f_c > 0; the discrete filter matches the "
-                           "continuous gain and phase exactly there."),
+                           "continuous gain and phase exactly there while f_c < 1/(4*step); "
+                           "above, the step cannot resolve f_c and the warp is frozen."),
     PS_NUMBER_MIN("damping_ratio", "", 0.70710678118654752440, 0.0,
                   "Damping ratio z > 0 of the second-order types (default 1/sqrt(2): "
                   "Butterworth, -3 dB at f_c); ignored by first-order types."),

@@ -25,7 +25,8 @@
  * `measure: input` the partials are 0 (the ABI carries no derivatives of inputs).
  *
  * Input `enable` (0/1, default 1): below 0.5 the output is 0 and commit resets the state
- * (integral, derivative, previous step), so a later enable starts bumplessly from rest.
+ * (integral, derivative, previous step), so a later enable starts from rest: no stale integral
+ * and no derivative kick, but the output steps to kp*e + feedforward (not bumpless).
  *
  * Units: the block is generic; its signals carry whatever the scenario wires (a setpoint in
  * rad/s and an output in N*m make kp a N*m/(rad/s) gain). Signal ports, gains and limits are
@@ -77,8 +78,10 @@ static const ftb_port_desc_t pid_inputs[IN_COUNT] = {
     PS_INPUT("measurement", FTB_UNIT_ANY, 0.0,
              "Controlled quantity y (wire it with measure = input; ignored with measure = "
              "crank_speed)."),
-    PS_INPUT("enable", "", 1.0,
-             "1: control; 0: output 0 and state reset (integral, derivative), bumpless restart."),
+    PS_INPUT(
+        "enable", "", 1.0,
+        "1: control; 0: output 0 and state reset (integral, derivative): a restart begins from "
+        "rest, the output steps to kp*e + feedforward."),
     PS_INPUT("feedforward", FTB_UNIT_ANY, 0.0,
              "Added to the PID output before the limits (e.g. a known load torque)."),
 };

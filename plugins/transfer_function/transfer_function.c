@@ -269,7 +269,7 @@ static const ftb_plugin_t tf_plugin = {
     .version = "1.0.0",
     .description =
         "Rational transfer function H(s) = numerator/denominator (order <= 8) of a "
-        "signal, discretised by Tustin each step (stable at any step size).",
+        "signal, discretised by Tustin each step (a stable H(s) stays stable at any step size).",
     .flags = 0,
     .param_count = P_COUNT,
     .params = tf_params,
