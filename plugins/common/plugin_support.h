@@ -7,6 +7,7 @@
  *
  *   - schema initialisers (PS_NUMBER, PS_INPUT, ...) that keep descriptor tables readable;
  *   - ps_set_errorf: printf-style messages for host->set_error;
+ *   - ps_require_finite_inputs, ps_require_finite: a NaN or inf input is an error naming it;
  *   - ps_clamp, ps_ramp_toward: the limiter arithmetic every controller needs;
  *   - ps_pid_*: the discrete PID law used by ftb.pid, ftb.starter and ftb.dyno_brake, split into
  *     a pure evaluate and a commit that advances the state (the ABI's evaluate/commit rule).
@@ -135,6 +136,35 @@ ps_set_errorf(const ftb_host_t* host, const char* format, ...) {
   vsnprintf(message, sizeof message, format, args);
   va_end(args);
   host->set_error(host, message);
+}
+
+/* ============================================================================================
+ * Non-finite inputs
+ * ============================================================================================ */
+
+/* FTB_STATUS_OK when every input value in ctx is finite; otherwise host->set_error naming the
+ * first input that is not (`ports`: the plugin's input descriptors, in declaration order) and
+ * FTB_STATUS_ERROR. Call it first in evaluate() and commit(): a NaN must reach neither the
+ * outputs nor the committed state, and a NaN switch must not read as "off" (ps_is_on(NaN) is 0:
+ * a rev limiter's NaN enable would silently let the engine overspeed). */
+static inline ftb_status_t ps_require_finite_inputs(const ftb_host_t* host,
+                                                    const ftb_port_desc_t* ports,
+                                                    const ftb_context_t* ctx) {
+  uint32_t k;
+  for (k = 0; k < ctx->input_count; ++k)
+    if (!isfinite(ctx->inputs[k])) {
+      ps_set_errorf(host, "input '%s' is not finite (%g)", ports[k].name, ctx->inputs[k]);
+      return FTB_STATUS_ERROR;
+    }
+  return FTB_STATUS_OK;
+}
+
+/* The same for one value of the context the plugin reads, named `what` ("crank speed"). */
+static inline ftb_status_t ps_require_finite(const ftb_host_t* host, double value,
+                                             const char* what) {
+  if (isfinite(value)) return FTB_STATUS_OK;
+  ps_set_errorf(host, "%s is not finite (%g)", what, value);
+  return FTB_STATUS_ERROR;
 }
 
 /* ============================================================================================

@@ -56,6 +56,9 @@
  * with the crank angle), dF/d crank speed = A P3 g dN3/drpm * 60/(2 pi) while the cycle fires,
  * and of the output n3 dN3/drpm * 60/(2 pi) (0 where N3 is clamped at 0).
  *
+ * A non-finite input, crank speed or cycle angle is an error naming it (evaluate and commit): a
+ * NaN enable or ignition would otherwise read as 0, i.e. silently no force or no combustion.
+ *
  * State (the latched ignition, the cycle angle of the last step) advances only in commit().
  */
 #include <math.h>
@@ -202,6 +205,15 @@ static int fires_at(const cp_instance_t* s, const ftb_context_t* ctx) {
   return crossed_latch(s->cycle_deg, cycle_deg_of(ctx)) ? ignition : s->fires;
 }
 
+/* The inputs and the crank values the plugin reads are finite, or the error names the first. */
+static ftb_status_t cp_require_finite(const cp_instance_t* s, const ftb_context_t* ctx) {
+  if (ps_require_finite_inputs(s->host, cp_inputs, ctx) ||
+      ps_require_finite(s->host, ctx->crank_speed_rad_s, "crank speed") ||
+      ps_require_finite(s->host, ctx->cycle_angle_rad, "cycle angle"))
+    return FTB_STATUS_ERROR;
+  return FTB_STATUS_OK;
+}
+
 static ftb_status_t cp_create(const ftb_plugin_t* plugin, const ftb_host_t* host,
                               const ftb_value_t* params, ftb_instance_t** out) {
   (void)plugin;
@@ -261,6 +273,7 @@ static void cp_destroy(ftb_instance_t* instance) {
 static ftb_status_t cp_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx, double* outputs,
                                 ftb_partials_t* partials) {
   const cp_instance_t* s = (const cp_instance_t*)instance;
+  if (cp_require_finite(s, ctx)) return FTB_STATUS_ERROR;
   const double rpm = ctx->crank_speed_rad_s * (60.0 / (2.0 * kPi));
   double dn3_drpm = 0.0;
   const double n3 = n3_factor(s, rpm, &dn3_drpm);
@@ -318,6 +331,7 @@ static ftb_status_t cp_evaluate(ftb_instance_t* instance, const ftb_context_t* c
 
 static ftb_status_t cp_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   cp_instance_t* s = (cp_instance_t*)instance;
+  if (cp_require_finite(s, ctx)) return FTB_STATUS_ERROR;
   s->fires = fires_at(s, ctx);
   s->cycle_deg = cycle_deg_of(ctx);
   s->primed = 1;

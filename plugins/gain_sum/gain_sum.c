@@ -14,6 +14,9 @@
  * d y / d omega = speed_gain is handed to the host as a partial (0 while the output sits at a
  * limit) so that Newton sees it. The inputs carry no crank derivatives: their terms have none.
  *
+ * A non-finite input or crank speed is an error naming it: an infinite input would otherwise
+ * come out as the limit 1e30 (or NaN with a gain of 0), not as the fault upstream.
+ *
  * No state: evaluate() is a pure function of ctx, commit is NULL.
  */
 #include <stdlib.h>
@@ -66,6 +69,7 @@ static const ftb_port_desc_t gain_sum_outputs[OUT_COUNT] = {
 };
 
 typedef struct gain_sum {
+  const ftb_host_t* host;
   double gains[IN_COUNT];
   double offset, speed_gain, output_min, output_max;
 } gain_sum_t;
@@ -85,6 +89,7 @@ static ftb_status_t gain_sum_create(const ftb_plugin_t* plugin, const ftb_host_t
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   for (k = 0; k < IN_COUNT; ++k)
     s->gains[k] = k < params[P_GAINS].count ? params[P_GAINS].as.list[k] : 1.0;
   s->offset = params[P_OFFSET].as.number;
@@ -102,8 +107,12 @@ static void gain_sum_destroy(ftb_instance_t* instance) {
 static ftb_status_t gain_sum_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,
                                       double* outputs, ftb_partials_t* partials) {
   const gain_sum_t* s = (const gain_sum_t*)instance;
-  double v = s->offset + s->speed_gain * ctx->crank_speed_rad_s;
+  double v;
   int k;
+  if (ps_require_finite_inputs(s->host, gain_sum_inputs, ctx) ||
+      ps_require_finite(s->host, ctx->crank_speed_rad_s, "crank speed"))
+    return FTB_STATUS_ERROR;
+  v = s->offset + s->speed_gain * ctx->crank_speed_rad_s;
   for (k = 0; k < IN_COUNT; ++k)
     v += s->gains[k] * ctx->inputs[k];
   outputs[OUT_OUTPUT] = ps_clamp(v, s->output_min, s->output_max);

@@ -19,6 +19,9 @@
  * from 0. With start_at_input false, y_0 = `initial` and the output ramps from there (at t0,
  * with h = 0, the output is clamp(initial)).
  *
+ * A non-finite input is an error naming it (evaluate and commit): a NaN would otherwise stay
+ * in the committed output for the rest of the run.
+ *
  * evaluate() computes y_{n+1} from the committed y_n and the input in ctx and stores nothing;
  * commit() stores it. The output depends on the input only, not on the crank, so there are no
  * partial derivatives. Units: generic (FTB_UNIT_ANY): the output has the input's unit, the rates
@@ -73,6 +76,7 @@ static const ftb_port_desc_t ramp_limiter_outputs[OUT_COUNT] = {
 };
 
 typedef struct ramp_limiter {
+  const ftb_host_t* host;
   double rising_rate, falling_rate; /* > 0 [signal/s] */
   double output_min, output_max;
   double output; /* the committed y_n (valid when primed) */
@@ -103,6 +107,7 @@ static ftb_status_t ramp_limiter_create(const ftb_plugin_t* plugin, const ftb_ho
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->rising_rate = params[P_RISING_RATE].as.number;
   s->falling_rate = params[P_FALLING_RATE].as.number;
   s->output_min = params[P_OUTPUT_MIN].as.number;
@@ -129,12 +134,14 @@ static ftb_status_t ramp_limiter_evaluate(ftb_instance_t* instance, const ftb_co
                                           double* outputs, ftb_partials_t* partials) {
   const ramp_limiter_t* s = (const ramp_limiter_t*)instance;
   (void)partials;
+  if (ps_require_finite_inputs(s->host, ramp_limiter_inputs, ctx)) return FTB_STATUS_ERROR;
   outputs[OUT_OUTPUT] = next_output(s, ctx->inputs[IN_INPUT], ctx->step_size_s);
   return FTB_STATUS_OK;
 }
 
 static ftb_status_t ramp_limiter_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   ramp_limiter_t* s = (ramp_limiter_t*)instance;
+  if (ps_require_finite_inputs(s->host, ramp_limiter_inputs, ctx)) return FTB_STATUS_ERROR;
   s->output = next_output(s, ctx->inputs[IN_INPUT], ctx->step_size_s);
   s->primed = 1;
   return FTB_STATUS_OK;

@@ -27,6 +27,9 @@
  * once and commit() resets the latch to ON, so re-enabling starts with the ignition on and cuts
  * from the step after the first committed speed above the limit.
  *
+ * A non-finite `enable` (evaluate, commit) or crank speed (commit) is an error naming it: a NaN
+ * enable would otherwise read as "limiter off" and let the engine overspeed unnoticed.
+ *
  * Output `ignition` is 0/1 (wire it to ftb.cylinder_pressure's `ignition` input). It is a
  * step function of the speed, so there are no partial derivatives.
  */
@@ -60,6 +63,7 @@ static const ftb_port_desc_t rev_limiter_outputs[OUT_COUNT] = {
 };
 
 typedef struct rev_limiter {
+  const ftb_host_t* host;
   double limit_speed; /* [rad/s] */
   double on_speed;    /* limit_speed - hysteresis [rad/s] */
   int ignition_on;    /* the committed latch L_n: 1 = ON, 0 = CUT */
@@ -88,6 +92,7 @@ static ftb_status_t rev_limiter_create(const ftb_plugin_t* plugin, const ftb_hos
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->limit_speed = limit;
   s->on_speed = limit - hysteresis;
   s->ignition_on = 1;
@@ -103,6 +108,7 @@ static ftb_status_t rev_limiter_evaluate(ftb_instance_t* instance, const ftb_con
                                          double* outputs, ftb_partials_t* partials) {
   const rev_limiter_t* s = (const rev_limiter_t*)instance;
   (void)partials;
+  if (ps_require_finite_inputs(s->host, rev_limiter_inputs, ctx)) return FTB_STATUS_ERROR;
   /* The committed latch only: a crossing inside this step shows from the next step on. */
   outputs[OUT_IGNITION] = (!ps_is_on(ctx->inputs[IN_ENABLE]) || s->ignition_on) ? 1.0 : 0.0;
   return FTB_STATUS_OK;
@@ -111,6 +117,9 @@ static ftb_status_t rev_limiter_evaluate(ftb_instance_t* instance, const ftb_con
 static ftb_status_t rev_limiter_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   rev_limiter_t* s = (rev_limiter_t*)instance;
   const double omega = ctx->crank_speed_rad_s;
+  if (ps_require_finite_inputs(s->host, rev_limiter_inputs, ctx) ||
+      ps_require_finite(s->host, omega, "crank speed"))
+    return FTB_STATUS_ERROR;
   if (!ps_is_on(ctx->inputs[IN_ENABLE]))
     s->ignition_on = 1;
   else if (s->ignition_on && omega > s->limit_speed)

@@ -22,6 +22,9 @@
  * a comparator is a plain (one-step-delayed) comparison; at a == T exactly it holds.
  * (Schmitt trigger: Horowitz & Hill, "The Art of Electronics", 3rd ed., 2015, §10.1.3.)
  *
+ * A non-finite input is an error naming it (evaluate and commit): NaN would otherwise read as
+ * a 0 switch in the logic operations and hold a comparator's latch, both silently.
+ *
  * The other operations have no state: the output is a pure function of the inputs of the step
  * being solved (no delay) and commit() does nothing. Inputs carry no derivatives with respect to
  * the crank, so there are no partials.
@@ -78,6 +81,7 @@ static const ftb_port_desc_t switch_outputs[OUT_COUNT] = {
 };
 
 typedef struct switch_block {
+  const ftb_host_t* host;
   op_t op;
   double threshold;  /* added to b */
   double hysteresis; /* >= 0 */
@@ -134,6 +138,7 @@ static ftb_status_t switch_create(const ftb_plugin_t* plugin, const ftb_host_t* 
     host->set_error(host, "out of memory");
     return FTB_STATUS_ERROR;
   }
+  s->host = host;
   s->op = (op_t)op;
   s->threshold = params[P_THRESHOLD].as.number;
   s->hysteresis = params[P_HYSTERESIS].as.number;
@@ -152,6 +157,7 @@ static ftb_status_t switch_evaluate(ftb_instance_t* instance, const ftb_context_
   const double* in = ctx->inputs;
   double y = 0.0;
   (void)partials;
+  if (ps_require_finite_inputs(s->host, switch_inputs, ctx)) return FTB_STATUS_ERROR;
   switch (s->op) {
     case OP_GREATER:
     case OP_LESS:
@@ -181,6 +187,7 @@ static ftb_status_t switch_evaluate(ftb_instance_t* instance, const ftb_context_
 
 static ftb_status_t switch_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   switch_t* s = (switch_t*)instance;
+  if (ps_require_finite_inputs(s->host, switch_inputs, ctx)) return FTB_STATUS_ERROR;
   const double a = ctx->inputs[IN_A];
   const double t = ctx->inputs[IN_B] + s->threshold;
   if (s->op == OP_GREATER) {

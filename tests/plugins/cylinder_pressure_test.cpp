@@ -318,3 +318,24 @@ TEST_CASE("cylinder_pressure jumps at 180, 540 and 720 deg by the bump tails its
     CHECK(std::abs(b.outputs[f] - a.outputs[f]) <= 4.64);  // "at most 4.6 N"
   }
 }
+
+TEST_CASE("cylinder_pressure refuses non-finite inputs and crank values, naming them",
+          "[plugins][cylinder_pressure]") {
+  // A NaN enable or ignition read as a switch is 0: no force, or no combustion, silently.
+  PluginInstance cp = make(cylinderPressure(), {});
+  std::vector<double> out(cp.outputCount(), 0.0);
+  const double nan = std::nan("");
+  const std::vector<std::pair<State, std::string>> cases = {{at(373, 900, nan, 1), "'enable'"},
+                                                            {at(373, 900, 1, nan), "'ignition'"},
+                                                            {at(373, nan), "crank speed"},
+                                                            {at(nan, 900), "cycle angle"}};
+  for (const auto& [s, name] : cases) {
+    INFO(name);
+    PluginStatus st = cp.evaluate(s.context(), out.data(), nullptr);
+    CHECK(st.code == FTB_STATUS_ERROR);
+    CHECK_THAT(std::string(st.message), Contains(name) && Contains("not finite"));
+    st = cp.commit(s.context());
+    CHECK(st.code == FTB_STATUS_ERROR);
+    CHECK_THAT(std::string(st.message), Contains(name));
+  }
+}

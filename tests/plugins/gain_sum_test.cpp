@@ -115,3 +115,27 @@ TEST_CASE(
   CHECK_THAT(refusalOf(gainSum(), {{"gains", "[1, 2, 3, 4, 5]"}}), Contains("gains"));
   CHECK_THAT(refusalOf(gainSum(), {{"gains", "[]"}}), Contains("gains"));
 }
+
+TEST_CASE("The gain sum refuses a non-finite input or crank speed instead of clamping it",
+          "[gain_sum]") {
+  // Default limits +-1e30: an infinite input came out as the finite 1e30, which no check of
+  // the outputs catches.
+  PluginInstance sum = make(gainSum(), {});
+  double out[1] = {0.0};
+  for (size_t port = 0; port < 4; ++port) {
+    for (double bad : {HUGE_VAL, std::nan("")}) {
+      std::vector<double> in = {1, 2, 3, 4};
+      in[port] = bad;
+      const std::string name = sum.plugin().descriptor->inputs[port].name;
+      INFO(name << " = " << bad);
+      const State s = state(in);
+      const PluginStatus st = sum.evaluate(s.context(), out, nullptr);
+      CHECK(st.code == FTB_STATUS_ERROR);
+      CHECK_THAT(std::string(st.message), Contains("'" + name + "'") && Contains("not finite"));
+    }
+  }
+  const State s = state({0, 0, 0, 0}, -HUGE_VAL);
+  const PluginStatus st = sum.evaluate(s.context(), out, nullptr);
+  CHECK(st.code == FTB_STATUS_ERROR);
+  CHECK_THAT(std::string(st.message), Contains("crank speed"));
+}

@@ -178,3 +178,21 @@ TEST_CASE("The ramp limiter takes its rates with a unit, converted to SI per sec
   CHECK_THAT(refusalOf(rampLimiter(), {{"rising_rate", "3 parsecs"}, {"falling_rate", "1"}}),
              Contains("rising_rate"));
 }
+
+TEST_CASE("The ramp limiter refuses a non-finite input and keeps its committed output",
+          "[ramp_limiter]") {
+  PluginInstance lim = make(
+      rampLimiter(), {{"rising_rate", "1"}, {"falling_rate", "1"}, {"start_at_input", "false"}});
+  double out[1] = {0.0};
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    INFO("input " << bad);
+    const State s = input(bad, 0.1);
+    PluginStatus st = lim.evaluate(s.context(), out, nullptr);
+    CHECK(st.code == FTB_STATUS_ERROR);
+    CHECK_THAT(std::string(st.message), Contains("input") && Contains("not finite"));
+    st = lim.commit(s.context());
+    CHECK(st.code == FTB_STATUS_ERROR);
+  }
+  // Nothing was committed: the output ramps from its initial 0 as if the bad steps never were.
+  CHECK(step(lim, input(5.0, 0.1)).outputs[0] == Approx(0.1).margin(kSumTol));
+}

@@ -158,3 +158,24 @@ TEST_CASE("The rev limiter refuses a hysteresis outside 0 to limit_speed and nam
   PluginInstance ok = make(revLimiter(), {{"limit_speed", "1518.4"}});
   CHECK(evaluate(ok, at(0.0, 0.0)).outputs[outputIndex(ok, "ignition")] == 1.0);
 }
+
+TEST_CASE("The rev limiter refuses a non-finite enable or crank speed instead of reading it as off",
+          "[rev_limiter]") {
+  PluginInstance lim = make(revLimiter(), {{"limit_speed", "1000"}});
+  double out[1] = {0.0};
+  // A NaN enable read as a switch is 0, "limiter off": the engine would overspeed unnoticed.
+  const State nan_enable = at(1200.0, 1e-4, std::nan(""));
+  PluginStatus st = lim.evaluate(nan_enable.context(), out, nullptr);
+  CHECK(st.code == FTB_STATUS_ERROR);
+  CHECK_THAT(std::string(st.message), Contains("enable") && Contains("not finite"));
+  st = lim.commit(nan_enable.context());
+  CHECK(st.code == FTB_STATUS_ERROR);
+  CHECK_THAT(std::string(st.message), Contains("enable"));
+  const State nan_speed = at(std::nan(""));
+  st = lim.commit(nan_speed.context());
+  CHECK(st.code == FTB_STATUS_ERROR);
+  CHECK_THAT(std::string(st.message), Contains("crank speed"));
+  // The refused commits changed nothing: above the limit the cut comes one step later, as ever.
+  CHECK(step(lim, at(1200.0)).outputs[0] == 1.0);
+  CHECK(step(lim, at(1200.0)).outputs[0] == 0.0);
+}

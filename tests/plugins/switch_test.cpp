@@ -182,3 +182,27 @@ TEST_CASE("The switch refuses an unknown operation and a negative hysteresis, na
   CHECK_THAT(refusalOf(switchPlugin(), {{"operation", "greater"}, {"hysteresis", "-0.1"}}),
              Contains("hysteresis"));
 }
+
+TEST_CASE("The switch refuses a non-finite input instead of reading it as a 0 switch", "[switch]") {
+  for (const std::string op : {"greater", "and", "not", "select"}) {
+    INFO(op);
+    PluginInstance sw = make(switchPlugin(), {{"operation", op}, {"initial", "true"}});
+    double out[1] = {0.0};
+    for (size_t port = 0; port < 3; ++port) {
+      State s = inputs(1.0, 1.0, 1.0);
+      s.inputs[port] = std::nan("");
+      const std::string name = sw.plugin().descriptor->inputs[port].name;
+      INFO("input " << name);
+      PluginStatus st = sw.evaluate(s.context(), out, nullptr);
+      CHECK(st.code == FTB_STATUS_ERROR);
+      CHECK_THAT(std::string(st.message), Contains("'" + name + "'") && Contains("not finite"));
+      st = sw.commit(s.context());
+      CHECK(st.code == FTB_STATUS_ERROR);
+    }
+  }
+  // A refused commit leaves the comparator's latch as it was (initial on).
+  PluginInstance cmp = make(switchPlugin(), {{"operation", "greater"}, {"initial", "true"}});
+  State s = inputs(std::nan(""), 0.0);
+  CHECK(cmp.commit(s.context()).code == FTB_STATUS_ERROR);
+  CHECK(outputOf(cmp, inputs(-1.0, 0.0)) == 1.0);
+}
