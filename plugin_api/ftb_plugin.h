@@ -162,8 +162,11 @@ typedef struct ftb_param_desc {
  * signal of any dimension, an output declared FTB_UNIT_ANY may drive any input or force (the
  * scenario's author answers for the dimensions), and a number parameter declared FTB_UNIT_ANY
  * takes a plain number as written or a value with any unit ftb knows, converted to SI
- * ("3000 rpm" arrives as 314.159...). Sensors show such an output's unit as "*". Since ABI 1.1;
- * an ABI 1.0 host treats "*" as a unit it does not know, which it does not check either. */
+ * ("3000 rpm" arrives as 314.159...). Sensors show such an output's unit as "*". Since ABI 1.1
+ * (a plugin that relies on it checks host->abi_version.minor >= 1 in create()). An ABI 1.0 host
+ * treats "*" as a unit it does not know: it wires any signal to such a port without a dimension
+ * check, but it refuses a parameter value written with a unit ("3000 rpm"), since it cannot
+ * convert to an unknown unit; plain numbers, taken as SI, work with both. */
 #define FTB_UNIT_ANY "*"
 
 typedef struct ftb_port_desc {
@@ -207,7 +210,7 @@ struct ftb_host {
   void (*set_error)(const ftb_host_t* host, const char* message);
 
   /* Query a host extension by versioned id ("ftb.something/1"). Returns the extension's table or
-   * NULL if the host does not offer it. ABI 1.0 hosts offer none. */
+   * NULL if the host does not offer it. ABI 1.0 and 1.1 hosts offer none. */
   const void* (*get_extension)(const ftb_host_t* host, const char* extension_id);
 };
 
@@ -327,7 +330,7 @@ typedef const ftb_plugin_library_t* (*ftb_plugin_entry_fn)(void);
 FTB_PLUGIN_EXPORT const ftb_plugin_library_t* ftb_plugin_entry(void);
 
 /* ============================================================================================
- * Extension ids reserved for later ABI minors (not offered by ABI 1.0 hosts)
+ * Extension ids reserved for later ABI minors (offered by no host up to ABI 1.1)
  * ============================================================================================ */
 
 /* Observer: receives sampled sensor values and element stress fields of chosen parts in chosen
