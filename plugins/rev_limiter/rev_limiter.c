@@ -10,7 +10,9 @@
  *   L_{n+1} = ON    if L_n = CUT and omega_{n+1} < limit_speed - hysteresis
  *   L_{n+1} = L_n   otherwise (inside the band the state holds)
  *
- * with omega_{n+1} the converged crank speed at the end of step n -> n+1.
+ * with omega_{n+1} the magnitude of the converged crank speed at the end of step n -> n+1 (an
+ * ECU's speed from the crank-tooth period has no sign: a crank driven backwards past the limit,
+ * e.g. by a dyno, is cut as well).
  *
  * Latched on commit: the latch changes ONLY in commit(), with the converged speed, and
  * evaluate() returns the COMMITTED latch, never a crossing inside the step being solved. So the
@@ -33,6 +35,7 @@
  * Output `ignition` is 0/1 (wire it to ftb.cylinder_pressure's `ignition` input). It is a
  * step function of the speed, so there are no partial derivatives.
  */
+#include <math.h>
 #include <stdlib.h>
 
 #include "plugin_support.h"
@@ -116,7 +119,7 @@ static ftb_status_t rev_limiter_evaluate(ftb_instance_t* instance, const ftb_con
 
 static ftb_status_t rev_limiter_commit(ftb_instance_t* instance, const ftb_context_t* ctx) {
   rev_limiter_t* s = (rev_limiter_t*)instance;
-  const double omega = ctx->crank_speed_rad_s;
+  const double omega = fabs(ctx->crank_speed_rad_s);
   if (ps_require_finite_inputs(s->host, rev_limiter_inputs, ctx) ||
       ps_require_finite(s->host, omega, "crank speed"))
     return FTB_STATUS_ERROR;

@@ -179,3 +179,16 @@ TEST_CASE("The rev limiter refuses a non-finite enable or crank speed instead of
   CHECK(step(lim, at(1200.0)).outputs[0] == 1.0);
   CHECK(step(lim, at(1200.0)).outputs[0] == 0.0);
 }
+
+TEST_CASE("The rev limiter limits the crank speed magnitude, also with the crank turning backwards",
+          "[rev_limiter]") {
+  // The same hysteresis sequence as forwards, mirrored: |omega| against 1000 and 900 rad/s.
+  PluginInstance lim = make(revLimiter(), {{"limit_speed", "1000"}, {"hysteresis", "100"}});
+  const size_t ign = outputIndex(lim, "ignition");
+  const double speeds[] = {-900.0, -1001.0, -1200.0, -950.0, -899.0, -500.0};
+  const double expected[] = {1, 1, 0, 0, 0, 1};
+  for (size_t k = 0; k < 6; ++k) {
+    INFO("step " << k << " at " << speeds[k] << " rad/s");
+    CHECK(step(lim, at(speeds[k])).outputs[ign] == expected[k]);
+  }
+}
