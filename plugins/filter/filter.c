@@ -166,13 +166,9 @@ static double filter_step(const filter_t* s, double u, double h, double* p, doub
   return 0.0;
 }
 
-/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
- * must not reach the output nor the committed state. */
+/* A non-finite input is an error naming it (plugin_support.h). */
 static ftb_status_t filter_finite_input(const filter_t* s, const ftb_context_t* ctx) {
-  if (isfinite(ctx->inputs[IN_INPUT])) return FTB_STATUS_OK;
-  ps_set_errorf(s->host, "input '%s' is not finite (%g)", filter_inputs[IN_INPUT].name,
-                ctx->inputs[IN_INPUT]);
-  return FTB_STATUS_ERROR;
+  return ps_require_finite_inputs(s->host, filter_inputs, ctx);
 }
 
 static ftb_status_t filter_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,

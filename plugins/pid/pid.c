@@ -140,21 +140,13 @@ static void pid_destroy(ftb_instance_t* instance) {
   free(instance);
 }
 
-/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
- * must not reach the outputs nor the committed state, and NaN must not read as a 0 switch. */
+/* Non-finite inputs, or the crank speed when it is the measurement, are errors naming them
+ * (plugin_support.h). */
 static ftb_status_t pid_finite_inputs(const ftb_host_t* host, const ftb_context_t* ctx,
                                       int reads_crank_speed) {
-  uint32_t k;
-  for (k = 0; k < ctx->input_count; ++k)
-    if (!isfinite(ctx->inputs[k])) {
-      ps_set_errorf(host, "input '%s' is not finite (%g)", pid_inputs[k].name, ctx->inputs[k]);
-      return FTB_STATUS_ERROR;
-    }
-  if (reads_crank_speed && !isfinite(ctx->crank_speed_rad_s)) {
-    ps_set_errorf(host, "crank speed is not finite (%g)", ctx->crank_speed_rad_s);
-    return FTB_STATUS_ERROR;
-  }
-  return FTB_STATUS_OK;
+  if (ps_require_finite_inputs(host, pid_inputs, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
+  return reads_crank_speed ? ps_require_finite(host, ctx->crank_speed_rad_s, "crank speed")
+                           : FTB_STATUS_OK;
 }
 
 static double measurement(const pid_block_t* s, const ftb_context_t* ctx) {

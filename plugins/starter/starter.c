@@ -293,20 +293,10 @@ static void starter_destroy(ftb_instance_t* instance) {
   free(instance);
 }
 
-/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
- * must not reach the outputs nor the committed state, and NaN must not read as a 0 switch. */
+/* Non-finite inputs or crank speed are errors naming them (plugin_support.h). */
 static ftb_status_t starter_finite_inputs(const ftb_host_t* host, const ftb_context_t* ctx) {
-  uint32_t k;
-  for (k = 0; k < ctx->input_count; ++k)
-    if (!isfinite(ctx->inputs[k])) {
-      ps_set_errorf(host, "input '%s' is not finite (%g)", starter_inputs[k].name, ctx->inputs[k]);
-      return FTB_STATUS_ERROR;
-    }
-  if (!isfinite(ctx->crank_speed_rad_s)) {
-    ps_set_errorf(host, "crank speed is not finite (%g)", ctx->crank_speed_rad_s);
-    return FTB_STATUS_ERROR;
-  }
-  return FTB_STATUS_OK;
+  if (ps_require_finite_inputs(host, starter_inputs, ctx) != FTB_STATUS_OK) return FTB_STATUS_ERROR;
+  return ps_require_finite(host, ctx->crank_speed_rad_s, "crank speed");
 }
 
 static ftb_status_t starter_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx,

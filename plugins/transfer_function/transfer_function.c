@@ -228,13 +228,9 @@ static ftb_status_t singular(const transfer_function_t* s, double h) {
   return FTB_STATUS_ERROR;
 }
 
-/* A value that is not finite (a diverged upstream signal) is an error naming the input: NaN
- * must not reach the output nor the committed state. */
+/* A non-finite input is an error naming it (plugin_support.h). */
 static ftb_status_t tf_finite_input(const transfer_function_t* s, const ftb_context_t* ctx) {
-  if (isfinite(ctx->inputs[IN_INPUT])) return FTB_STATUS_OK;
-  ps_set_errorf(s->host, "input '%s' is not finite (%g)", tf_inputs[IN_INPUT].name,
-                ctx->inputs[IN_INPUT]);
-  return FTB_STATUS_ERROR;
+  return ps_require_finite_inputs(s->host, tf_inputs, ctx);
 }
 
 static ftb_status_t tf_evaluate(ftb_instance_t* instance, const ftb_context_t* ctx, double* outputs,
