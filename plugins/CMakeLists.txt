@@ -16,6 +16,10 @@ function(ftb_add_plugin name)
   set_property(GLOBAL APPEND PROPERTY FTB_SHIPPED_PLUGIN_TARGETS ${name})
 endfunction()
 
+# The helpers are header-only C compiled into each plugin (not part of the ABI); the SDK installs
+# them next to ftb_plugin.h so that a team's plugin can use them too (#include "plugin_support.h").
+install(FILES common/plugin_support.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ftb)
+
 add_subdirectory(speed_pi)
 add_subdirectory(starter)
 add_subdirectory(dyno_brake)

@@ -2,8 +2,9 @@
  * plugin_support.h — small helpers shared by FTB's shipped plugins (C99, header only).
  *
  * Depends on nothing but plugin_api/ftb_plugin.h and the C library, so every shipped plugin is
- * still built only against the public ABI. Race teams may copy it; nothing here is part of the
- * ABI. Everything is `static inline` with the prefix `ps_` ("plugin support").
+ * still built only against the public ABI. `cmake --install` puts it next to ftb_plugin.h
+ * (<prefix>/include/ftb), so a team's plugin may use it too; it is compiled into the plugin and
+ * is not part of the ABI. Everything is `static inline` with the prefix `ps_` ("plugin support").
  *
  *   - schema initialisers (PS_NUMBER, PS_INPUT, ...) that keep descriptor tables readable;
  *   - ps_set_errorf: printf-style messages for host->set_error;

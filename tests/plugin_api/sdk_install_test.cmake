@@ -38,7 +38,8 @@ if(STEP STREQUAL "install")
     message(FATAL_ERROR "cmake --install ${BUILD} failed (build all targets first: "
                         "cmake --build ${BUILD}):\n${err}")
   endif()
-  foreach(file ${INCLUDEDIR}/ftb/ftb_plugin.h ${LIBDIR}/cmake/ftb/ftbConfig.cmake
+  foreach(file ${INCLUDEDIR}/ftb/ftb_plugin.h ${INCLUDEDIR}/ftb/plugin_support.h
+               ${LIBDIR}/cmake/ftb/ftbConfig.cmake
                ${LIBDIR}/cmake/ftb/ftbConfigVersion.cmake ${LIBDIR}/cmake/ftb/ftbTargets.cmake
                ${LIBDIR}/cmake/ftb/FtbPlugin.cmake ${BINDIR}/ftb ${PLUGIN_SUBDIR}/speed_pi.so)
     if(NOT EXISTS ${prefix}/${file})
