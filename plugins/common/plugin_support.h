@@ -230,7 +230,6 @@ typedef struct ps_pid_state {
 
 typedef struct ps_pid_result {
   double u;               /* limited output */
-  double u_unlimited;     /* kp*e + I + D before the limits */
   double integral;        /* I_{n+1} */
   double derivative;      /* D_{n+1} */
   double du_dmeasurement; /* d u / d y at this state (0 while limited) */
@@ -256,9 +255,9 @@ static inline ps_pid_result_t ps_pid_evaluate(const ps_pid_t* pid, const ps_pid_
   const int windup =
       (tentative > pid->u_max && increment > 0.0) || (tentative < pid->u_min && increment < 0.0);
   out.integral = windup ? state->integral : state->integral + increment;
-  out.u_unlimited = pid->kp * e + out.integral + out.derivative;
-  out.u = ps_clamp(out.u_unlimited, pid->u_min, pid->u_max);
-  out.limited = out.u != out.u_unlimited;
+  const double u_unlimited = pid->kp * e + out.integral + out.derivative;
+  out.u = ps_clamp(u_unlimited, pid->u_min, pid->u_max);
+  out.limited = out.u != u_unlimited;
   out.du_dmeasurement = out.limited ? 0.0 : -pid->kp + d_dy + (windup ? 0.0 : di_dy);
   return out;
 }

@@ -111,26 +111,16 @@ typedef struct speed_pi {
   double integrator; /* I_n [N*m], committed */
 } speed_pi_t;
 
-static double clamp(double x, double lo, double hi) {
-  return x < lo ? lo : (x > hi ? hi : x);
-}
-
-/* r_{n+1} from the committed r_n over a step of h seconds. */
-static double next_reference(const speed_pi_t* s, double h) {
-  const double step = s->ramp_rate * h;
-  return s->reference + clamp(s->target_speed - s->reference, -step, step);
-}
-
 /* The law over the step in ctx, shared by evaluate() and commit(): r_{n+1}, e_{n+1} and the
  * unclamped u_{n+1}, from the committed state. Stores nothing. */
 static double command(const speed_pi_t* s, const ftb_context_t* ctx, double* r, double* e) {
-  *r = next_reference(s, ctx->step_size_s);
+  *r = ps_ramp_toward(s->reference, s->target_speed, s->ramp_rate, ctx->step_size_s);
   *e = *r - ctx->crank_speed_rad_s;
   return s->kp * *e + s->integrator;
 }
 
 static int enabled(const ftb_context_t* ctx) {
-  return ctx->inputs[IN_ENABLE] >= 0.5;
+  return ps_is_on(ctx->inputs[IN_ENABLE]);
 }
 
 static ftb_status_t speed_pi_create(const ftb_plugin_t* plugin, const ftb_host_t* host,
@@ -178,7 +168,7 @@ static ftb_status_t speed_pi_evaluate(ftb_instance_t* instance, const ftb_contex
     return FTB_STATUS_OK;
   }
   u = command(s, ctx, &r, &e);
-  outputs[OUT_TORQUE] = clamp(u, s->min_torque, s->max_torque);
+  outputs[OUT_TORQUE] = ps_clamp(u, s->min_torque, s->max_torque);
   if (partials && u > s->min_torque && u < s->max_torque)
     partials->d_dcrank_speed[OUT_TORQUE] = -s->kp;
   return FTB_STATUS_OK;
