@@ -32,7 +32,7 @@ Plugin failing(const std::string& id) {
 }
 
 ParamValues params(const Plugin& p, const std::vector<std::pair<std::string, std::string>>& kv) {
-  const std::vector<ParamInput> in = ftb::host::test::scalars(kv);
+  const std::vector<ParamInput> in = ftb::host::test::paramInputs(kv);
   return validateParams(*p.descriptor, in, ParamContext{"plugins.x.params", {}, {}});
 }
 

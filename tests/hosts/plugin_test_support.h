@@ -1,5 +1,5 @@
 // Helpers shared by the plugin tests: where the test plugins are, catching an InputError's text,
-// building a step context.
+// instances from "name: value" text (lists as "[a, b]"), building a step context.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -12,6 +12,7 @@
 #include "plugin_instance.h"
 #include "plugin_params.h"
 #include "plugin_registry.h"
+#include "quantity.h"
 
 namespace ftb::host::test {
 
@@ -41,25 +42,46 @@ inline Plugin loadPlugin(const std::string& path, const std::string& id) {
   return *p;  // the copy keeps the library loaded
 }
 
-/// `name: text` parameters without source locations, as a scenario would hand them over.
-inline std::vector<ParamInput> scalars(
+/// `name: text` parameters without source locations, as a scenario would hand them over; a text
+/// "[a, b, c]" becomes a list of scalars.
+inline std::vector<ParamInput> paramInputs(
     const std::vector<std::pair<std::string, std::string>>& name_text) {
   std::vector<ParamInput> in;
   for (const auto& [name, text] : name_text) {
     ParamInput p;
     p.name = name;
-    p.value = ParamValue::scalar(text);
+    if (!text.empty() && text.front() == '[' && text.back() == ']') {
+      std::vector<ParamValue> items;
+      std::string body = text.substr(1, text.size() - 2), item;
+      for (size_t k = 0; k <= body.size(); ++k) {
+        if (k == body.size() || body[k] == ',') {
+          const size_t a = item.find_first_not_of(' '), b = item.find_last_not_of(' ');
+          if (a != std::string::npos)
+            items.push_back(ParamValue::scalar(item.substr(a, b - a + 1)));
+          item.clear();
+        } else {
+          item += body[k];
+        }
+      }
+      p.value = ParamValue::list(std::move(items));
+    } else {
+      p.value = ParamValue::scalar(text);
+    }
     in.push_back(std::move(p));
   }
   return in;
 }
 
-/// An instance `name` of `plugin` with the given `name: text` parameters (no locations).
+/// An instance `name` of `plugin` with the given `name: text` parameters (no locations),
+/// validated and unit-converted as `ftb check` does ("11.5 MPa" for a parameter in Pa).
 inline PluginInstance instantiate(
     const Plugin& plugin, const std::string& name,
     const std::vector<std::pair<std::string, std::string>>& name_text) {
+  ParamContext where;
+  where.subject = "plugins." + name + ".parameters";
+  where.convert = convertToUnit;
   return PluginInstance(plugin, name,
-                        validateParams(*plugin.descriptor, scalars(name_text), ParamContext{}),
+                        validateParams(*plugin.descriptor, paramInputs(name_text), where),
                         SourceLocation{});
 }
 

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "plugin_test_support.h"
-#include "quantity.h"
 
 namespace ftb::host::test {
 
@@ -25,46 +24,11 @@ inline const Plugin& shipped(const std::string& file, const std::string& id) {
   return it->second;
 }
 
-/// `name: text` parameters; a text "[a, b, c]" becomes a list of scalars.
-inline std::vector<ParamInput> paramInputs(
-    const std::vector<std::pair<std::string, std::string>>& name_text) {
-  std::vector<ParamInput> in;
-  for (const auto& [name, text] : name_text) {
-    ParamInput p;
-    p.name = name;
-    if (!text.empty() && text.front() == '[' && text.back() == ']') {
-      std::vector<ParamValue> items;
-      std::string body = text.substr(1, text.size() - 2), item;
-      for (size_t k = 0; k <= body.size(); ++k) {
-        if (k == body.size() || body[k] == ',') {
-          const size_t a = item.find_first_not_of(' '), b = item.find_last_not_of(' ');
-          if (a != std::string::npos)
-            items.push_back(ParamValue::scalar(item.substr(a, b - a + 1)));
-          item.clear();
-        } else {
-          item += body[k];
-        }
-      }
-      p.value = ParamValue::list(std::move(items));
-    } else {
-      p.value = ParamValue::scalar(text);
-    }
-    in.push_back(std::move(p));
-  }
-  return in;
-}
-
-/// An instance of `plugin` with `name: text` parameters, validated and unit-converted as
-/// `ftb check` does ("11.5 MPa" for a parameter in Pa).
+/// An instance of `plugin` with `name: text` parameters (plugin_test_support.h: instantiate).
 inline PluginInstance make(const Plugin& plugin,
                            const std::vector<std::pair<std::string, std::string>>& name_text,
                            const std::string& name = "dut") {
-  ParamContext where;
-  where.subject = "plugins." + name + ".parameters";
-  where.convert = convertToUnit;
-  return PluginInstance(plugin, name,
-                        validateParams(*plugin.descriptor, paramInputs(name_text), where),
-                        SourceLocation{});
+  return instantiate(plugin, name, name_text);
 }
 
 /// The error text of making an instance (schema refusal or the plugin's own refusal in create).
