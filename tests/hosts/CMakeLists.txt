@@ -12,7 +12,6 @@ add_executable(ftb_host_tests
   plugin_registry_test.cpp
   quantity_test.cpp
   scenario_loader_test.cpp
-  speed_pi_test.cpp
 )
 target_link_libraries(ftb_host_tests PRIVATE ftb_host ftb_catch_main ftb::warnings)
 # Where the tests find the plugin libraries they load (built before the tests run).

@@ -13,6 +13,7 @@ add_executable(ftb_plugin_tests
   ramp_limiter_test.cpp
   rev_limiter_test.cpp
   shipped_plugins_test.cpp
+  speed_pi_test.cpp
   starter_test.cpp
   switch_test.cpp
   transfer_function_test.cpp

@@ -1,82 +1,41 @@
 // ftb.speed_pi against closed forms: the PI loop around a first-order plant J dw/dt = T - c w,
-// simulated here with small implicit steps through the plugin's evaluate/commit/partials.
+// simulated with small implicit steps through the plugin's evaluate/commit/partials
+// (crank_plant_support.h).
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
-#include "plugin_instance.h"
-#include "plugin_test_support.h"
+#include "crank_plant_support.h"
+#include "shipped_plugin_support.h"
 
 using namespace ftb::host;
+using namespace ftb::host::test;
 using Catch::Matchers::Contains;
-using ftb::host::test::context;
-using ftb::host::test::inputErrorOf;
-using ftb::host::test::loadPlugin;
 
 namespace {
 
 const Plugin& speedPi() {
-  static const Plugin p = loadPlugin(FTB_SPEED_PI_PLUGIN, "ftb.speed_pi");
-  return p;
+  return shipped("speed_pi.so", "ftb.speed_pi");
 }
 
 PluginInstance make(const std::vector<std::pair<std::string, std::string>>& kv) {
-  return ftb::host::test::instantiate(speedPi(), "starter", kv);
+  return instantiate(speedPi(), "starter", kv);
 }
 
-struct Plant {
-  double inertia_kg_m2;  // J
-  double damping_N_m_s;  // c
-};
-
-struct Sample {
-  double t, omega, torque;
-  bool saturated;  // d torque / d omega == 0 while enabled
-};
-
-// Implicit Euler on J (w1 - w0)/h = T(w1) - c w1, solved by Newton with the plugin's partial:
-// T is affine in w1 while unsaturated, so one Newton step is exact and the second one checks
-// that the partial was right (the residual must vanish).
-std::vector<Sample> simulate(PluginInstance& pi, const Plant& plant, double h, double t_end,
-                             double* max_newton_residual) {
-  std::vector<Sample> out;
-  std::vector<double> in{1.0};  // enable
-  double omega = 0.0, torque = 0.0, angle[1], speed[1];
-  ftb_partials_t partials{sizeof(ftb_partials_t), angle, speed};
-  *max_newton_residual = 0.0;
-  const int steps = static_cast<int>(std::lround(t_end / h));
-  for (int n = 1; n <= steps; ++n) {
-    const double t = n * h, omega_n = omega;
-    double w = omega_n, residual = 0.0;
-    for (int it = 0; it < 3; ++it) {
-      const ftb_context_t ctx = context(t, h, w, in);
-      REQUIRE(pi.evaluate(ctx, &torque, &partials).ok());
-      residual = plant.inertia_kg_m2 * (w - omega_n) / h + plant.damping_N_m_s * w - torque;
-      if (it == 2) break;
-      const double jac = plant.inertia_kg_m2 / h + plant.damping_N_m_s - speed[0];
-      w -= residual / jac;
-    }
-    *max_newton_residual = std::max(*max_newton_residual, std::abs(residual));
-    omega = w;
-    REQUIRE(pi.commit(context(t, h, omega, in)).ok());
-    out.push_back({t, omega, torque, speed[0] == 0.0});
-  }
-  return out;
+// The steps of a run after the host's evaluate at t0 (which commits nothing).
+std::vector<PlantSample> steps(std::vector<PlantSample> run) {
+  run.erase(run.begin());
+  return run;
 }
 
-// Closed-loop roots of J s^2 + (c + kp) s + ki = 0 (underdamped here): s = -sigma +- i wd.
-struct Loop {
-  double sigma, wd;
-};
-Loop loop(const Plant& p, double kp, double ki) {
-  const double sigma = (p.damping_N_m_s + kp) / (2 * p.inertia_kg_m2);
-  const double w0sq = ki / p.inertia_kg_m2;
-  REQUIRE(w0sq > sigma * sigma);
-  return {sigma, std::sqrt(w0sq - sigma * sigma)};
+// d torque / d omega == 0 while enabled: the torque is at a limit.
+bool saturated(const PlantSample& s) {
+  return s.e.d_dspeed[0] == 0.0;
 }
 
-const Plant kPlant{0.01, 0.002};        // a small crank train: J = 0.01 kg m^2, c = 2 mN m s
+const CrankPlant kPlant{0.01, 0.002};   // a small crank train: J = 0.01 kg m^2, c = 2 mN m s
 constexpr double kKp = 0.2, kKi = 2.0;  // zeta = 0.71, omega_0 = 14 rad/s
 constexpr double kH = 1e-5;             // 1e-5 s against closed-loop time constants of ~0.1 s
 // The discrete loop (backward-Euler plant, integrator updated after the output) is first
@@ -97,21 +56,19 @@ TEST_CASE("speed_pi follows the closed-form PI step response on a first-order pl
                             {"ki", "2"},
                             {"max_torque", "100"},
                             {"min_torque", "-100"}});
-  double residual = 0;
-  const auto run = simulate(pi, kPlant, kH, 0.6, &residual);
+  const auto run = steps(simulatePlant(pi, kPlant, 0.0, kH, 0.6));
   // J w'' + (c + kp) w' + ki w = ki r with w(0) = 0 and J w'(0+) = kp r (the P-part jumps).
-  const Loop l = loop(kPlant, kKp, kKi);
-  const double A = -target, B = (kKp * target / kPlant.inertia_kg_m2 - l.sigma * target) / l.wd;
+  const double J = kPlant.inertia_kg_m2, damping = kPlant.damping_N_m_s + kKp;
+  REQUIRE(damping * damping < 4.0 * J * kKi);  // underdamped
   double worst = 0.0;
-  for (const Sample& s : run) {
-    REQUIRE(!s.saturated);
-    const double exact =
-        target + std::exp(-l.sigma * s.t) * (A * std::cos(l.wd * s.t) + B * std::sin(l.wd * s.t));
+  for (const PlantSample& s : run) {
+    REQUIRE(!saturated(s));
+    const double exact = target + secondOrderFree(J, damping, kKi, -target, kKp * target / J, s.t);
     worst = std::max(worst, std::abs(s.omega - exact));
   }
   INFO("largest deviation from the closed form: " << worst << " rad/s");
   CHECK(worst < kRelTol * target);
-  CHECK(residual < 1e-9);  // the partial -kp made Newton exact
+  CHECK(maxResidual(run, 0) < 1e-9);  // the partial -kp made Newton exact
   // The overshoot of the closed form is real (zeta < 1): the test would see a P-only loop.
   CHECK(std::max_element(run.begin(), run.end(), [](auto& a, auto& b) {
           return a.omega < b.omega;
@@ -127,18 +84,15 @@ TEST_CASE("speed_pi tracks its rate-limited reference like the closed-form ramp 
                             {"ki", "2"},
                             {"max_torque", "100"},
                             {"min_torque", "-100"}});
-  double residual = 0;
-  const auto run = simulate(pi, kPlant, kH, t_ramp, &residual);
-  // r = a t: particular w_p = a t - c a / ki; homogeneous part from w(0) = 0, w'(0) = 0.
-  const Loop l = loop(kPlant, kKp, kKi);
-  const double a = rate, c = kPlant.damping_N_m_s;
-  const double A = c * a / kKi, B = (l.sigma * A - a) / l.wd;
+  const auto run = steps(simulatePlant(pi, kPlant, 0.0, kH, t_ramp));
+  // r = a t: particular w_p = a t - c a / ki; the deviation from it starts at w(0) - w_p(0) =
+  // c a / ki with slope w'(0) - a = -a.
+  const double J = kPlant.inertia_kg_m2, c = kPlant.damping_N_m_s, lag = c * rate / kKi;
+  REQUIRE((c + kKp) * (c + kKp) < 4.0 * J * kKi);  // underdamped
   double worst = 0.0;
-  for (const Sample& s : run) {
-    REQUIRE(!s.saturated);
-    const double exact =
-        a * s.t - c * a / kKi +
-        std::exp(-l.sigma * s.t) * (A * std::cos(l.wd * s.t) + B * std::sin(l.wd * s.t));
+  for (const PlantSample& s : run) {
+    REQUIRE(!saturated(s));
+    const double exact = rate * s.t - lag + secondOrderFree(J, c + kKp, kKi, lag, -rate, s.t);
     worst = std::max(worst, std::abs(s.omega - exact));
   }
   INFO("largest deviation from the closed form: " << worst << " rad/s");
@@ -153,15 +107,14 @@ TEST_CASE("speed_pi at its torque limit runs the plant up like the closed form, 
                             {"kp", "5"},
                             {"ki", "50"},
                             {"max_torque", "1"}});
-  double residual = 0;
-  const auto run = simulate(pi, kPlant, h, 4.0, &residual);
+  const auto run = steps(simulatePlant(pi, kPlant, 0.0, h, 4.0));
   // Saturated: J w' = Tmax - c w  =>  w = (Tmax/c) (1 - exp(-c t / J)).
   const double J = kPlant.inertia_kg_m2, c = kPlant.damping_N_m_s;
   double worst = 0.0, peak = 0.0;
   size_t saturated_steps = 0;
-  for (const Sample& s : run) {
+  for (const PlantSample& s : run) {
     peak = std::max(peak, s.omega);
-    if (!s.saturated || s.torque != t_max) continue;
+    if (!saturated(s) || s.e.outputs[0] != t_max) continue;
     ++saturated_steps;
     worst = std::max(worst, std::abs(s.omega - t_max / c * (1 - std::exp(-c * s.t / J))));
   }
