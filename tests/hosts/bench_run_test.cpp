@@ -17,6 +17,7 @@
 using namespace ftb::host;
 using ftb::host::test::freshOutDir;
 using ftb::host::test::readCsv;
+using ftb::host::test::runWithShippedPlugins;
 using ftb::host::test::Table;
 namespace fs = std::filesystem;
 
@@ -198,17 +199,8 @@ TEST_CASE(
 
 TEST_CASE("The starter plugin runs the free slider-crank up and holds 3000 r/min on average",
           "[bench_run]") {
-  auto b = std::make_unique<Bench>();
-  b->scenario = loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/free.yaml");
-  b->registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
-  b->bindings = bindPlugins(b->scenario, b->registry);
-  b->out = outDir("free");
-  RunOptions options;
-  options.output_dir = b->out.string();
-  options.end_time = 0.35;
-  BenchRun run(b->scenario, b->bindings, options);
-  REQUIRE(run.run() == 0);
-  const Table t = readCsv(b->out / "sensors.csv");
+  const Table t = runWithShippedPlugins(
+      loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/free.yaml"), outDir("free"), 0.35);
   const size_t ct = t.column("time"), cs = t.column("crank_speed");
   double sum = 0.0;
   int n = 0;

@@ -1,5 +1,5 @@
 // Helpers shared by the tests that run whole benches: a fresh output folder per test and
-// process, and sensors.csv read back as numbers.
+// process, sensors.csv read back as numbers, and a scenario run with the shipped plugins.
 #pragma once
 
 #include <unistd.h>
@@ -10,6 +10,11 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "bench_run.h"
+#include "plugin_binding.h"
+#include "plugin_registry.h"
+#include "scenario.h"
 
 namespace ftb::host::test {
 
@@ -49,6 +54,21 @@ inline std::filesystem::path freshOutDir(const std::string& prefix, const std::s
       std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid())) / name;
   std::filesystem::remove_all(d);
   return d;
+}
+
+/// Runs `scenario` with the shipped plugins (FTB_SHIPPED_PLUGIN_DIR) as `ftb run` does, into the
+/// folder `out`, to `end_time` (< 0: the scenario's); fails the test unless the run ends with 0.
+/// Returns its sensors.csv.
+inline Table runWithShippedPlugins(const Scenario& scenario, const std::filesystem::path& out,
+                                   double end_time = -1.0) {
+  const PluginRegistry registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
+  const std::vector<PluginBinding> bindings = bindPlugins(scenario, registry);
+  RunOptions options;
+  options.output_dir = out.string();
+  options.end_time = end_time;
+  BenchRun run(scenario, bindings, options);
+  REQUIRE(run.run() == 0);
+  return readCsv(out / "sensors.csv");
 }
 
 }  // namespace ftb::host::test

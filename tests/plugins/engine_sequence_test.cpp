@@ -8,10 +8,7 @@
 
 #include <cmath>
 
-#include "bench_run.h"
 #include "bench_test_support.h"
-#include "plugin_binding.h"
-#include "plugin_registry.h"
 #include "pressure_law_support.h"
 #include "scenario_loader.h"
 
@@ -52,15 +49,9 @@ Window window(const Table& t, double t0, double t1) {
 TEST_CASE(
     "The five-phase engine run holds 9000 r/min on the dyno, limits at 14500 and brakes to 8000",
     "[plugins][engine_sequence]") {
-  Scenario scenario = loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/engine.yaml");
-  PluginRegistry registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
-  std::vector<PluginBinding> bindings = bindPlugins(scenario, registry);
-  const auto out = freshOutDir("ftb_engine_sequence_test", "engine");
-  RunOptions options;
-  options.output_dir = out.string();
-  BenchRun run(scenario, bindings, options);
-  REQUIRE(run.run() == 0);
-  const Table t = readCsv(out / "sensors.csv");
+  const Table t =
+      runWithShippedPlugins(loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/engine.yaml"),
+                            freshOutDir("ftb_engine_sequence_test", "engine"));
 
   // Phase 3, dyno hold (from 0.21 s): between the first and the last wrap of the cycle angle in
   // 0.3-0.5 s lie k whole fired cycles, whose gas work is k W (the law does not depend on speed:

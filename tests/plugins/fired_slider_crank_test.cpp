@@ -7,10 +7,7 @@
 
 #include <cmath>
 
-#include "bench_run.h"
 #include "bench_test_support.h"
-#include "plugin_binding.h"
-#include "plugin_registry.h"
 #include "pressure_law_support.h"
 #include "scenario_loader.h"
 
@@ -27,16 +24,9 @@ constexpr double kOmega = 9000.0 * 2.0 * kPi / 60.0;
 
 TEST_CASE("The fired slider-crank's drive absorbs the indicated torque of the pressure law",
           "[plugins][cylinder_pressure][fired]") {
-  Scenario scenario = loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/fired.yaml");
-  PluginRegistry registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
-  std::vector<PluginBinding> bindings = bindPlugins(scenario, registry);
-  const auto out = freshOutDir("ftb_fired_test", "fired");
-  RunOptions options;
-  options.output_dir = out.string();
-  BenchRun run(scenario, bindings, options);
-  REQUIRE(run.run() == 0);
-
-  const Table t = readCsv(out / "sensors.csv");
+  const Table t =
+      runWithShippedPlugins(loadScenario(FTB_SOURCE_DIR "/examples/slider_crank/fired.yaml"),
+                            freshOutDir("ftb_fired_test", "fired"));
   const size_t ct = t.column("time"), cc = t.column("cycle_angle"), cs = t.column("crank_speed"),
                cp = t.column("cylinder_pressure"), cf = t.column("piston_force"),
                cd = t.column("drive_torque");

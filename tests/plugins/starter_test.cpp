@@ -9,12 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "bench_run.h"
 #include "bench_test_support.h"
 #include "crank_plant_support.h"
 #include "nonfinite_input_support.h"
-#include "plugin_binding.h"
-#include "plugin_registry.h"
 #include "scenario_loader.h"
 #include "shipped_plugin_support.h"
 
@@ -421,15 +418,8 @@ solver:
 TEST_CASE(
     "starter runs the free slider-crank up to 3000 r/min with under 2 % overshoot and holds it",
     "[plugins][starter][run_up]") {
-  Scenario scenario = parseScenario(kRunUp, "starter_run_up.yaml");
-  PluginRegistry registry = PluginRegistry::fromSearchPath({FTB_SHIPPED_PLUGIN_DIR});
-  std::vector<PluginBinding> bindings = bindPlugins(scenario, registry);
-  const auto out = freshOutDir("ftb_starter_test", "run_up");
-  RunOptions options;
-  options.output_dir = out.string();
-  BenchRun run(scenario, bindings, options);
-  REQUIRE(run.run() == 0);
-  const Table t = readCsv(out / "sensors.csv");
+  const Table t = runWithShippedPlugins(parseScenario(kRunUp, "starter_run_up.yaml"),
+                                        freshOutDir("ftb_starter_test", "run_up"));
   const size_t ct = t.column("time"), ca = t.column("crank_angle"), cs = t.column("crank_speed");
   const double target = 3000.0 * 2.0 * M_PI / 60.0, t_ramp = target / 2500.0;
 
