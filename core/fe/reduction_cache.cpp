@@ -419,125 +419,96 @@ const char* toString(CacheResult::Status status) {
   return "?";
 }
 
-void hashModel(ContentHash& h, const FeModel& m) {
-  auto vec3 = [&h](const Eigen::Vector3d& v) {
+namespace {
+
+/// Feeds a record's fields to a hash in the order given: values by their bytes, strings with
+/// their length, 3-vectors and 3×3 matrices by their coefficients (column-major), id lists
+/// with their length first. One call per record keeps the field order in one line.
+class Fields {
+ public:
+  explicit Fields(ContentHash& h) : h_(h) {}
+  template <typename... T>
+  void operator()(const T&... fields) {
+    (add(fields), ...);
+  }
+
+ private:
+  template <typename T>
+  void add(const T& v) {
+    h_.addValue(v);
+  }
+  void add(const std::string& s) { h_.addString(s); }
+  void add(const char* s) { h_.addString(s); }
+  void add(const Eigen::Vector3d& v) {
     for (int k = 0; k < 3; ++k)
-      h.addValue(v(k));
-  };
-  auto mat3 = [&h](const Eigen::Matrix3d& a) {
+      h_.addValue(v(k));
+  }
+  void add(const Eigen::Matrix3d& a) {
     for (int k = 0; k < 9; ++k)
-      h.addValue(a.data()[k]);
-  };
-  auto ids = [&h](const std::vector<Id>& v) {
-    h.addValue(static_cast<std::uint64_t>(v.size()));
+      h_.addValue(a.data()[k]);
+  }
+  void add(const std::vector<Id>& v) {
+    h_.addValue(static_cast<std::uint64_t>(v.size()));
     for (Id id : v)
-      h.addValue(id);
-  };
-  h.addString("nodes");
-  h.addValue(static_cast<std::uint64_t>(m.nodes.size()));
-  for (const auto& [id, n] : m.nodes) {
-    h.addValue(id);
-    vec3(n.x_basic);
-    h.addValue(n.cd);
-    mat3(n.cd_axes);
-    h.addValue(n.permanent_spc);
+      h_.addValue(id);
   }
-  h.addString("elements");
-  h.addValue(static_cast<std::uint64_t>(m.elements.size()));
-  for (const auto& [id, e] : m.elements) {
-    h.addValue(id);
-    h.addValue(static_cast<int>(e.type));
-    h.addValue(e.pid);
-    ids(e.nodes);
-    h.addValue(e.has_orientation_node);
-    h.addValue(e.orientation_node);
-    vec3(e.orientation_basic);
-    h.addString(e.card);
-  }
-  h.addString("materials");
-  for (const auto& [id, mat] : m.materials) {
-    h.addValue(id);
-    for (double v : {mat.E, mat.G, mat.nu, mat.rho})
-      h.addValue(v);
-  }
-  h.addString("properties");
-  for (const auto& [id, p] : m.properties) {
-    h.addValue(id);
-    h.addValue(static_cast<int>(p.kind));
-    h.addValue(p.mid);
-    for (double v : {p.A, p.I1, p.I2, p.I12, p.J, p.K1, p.K2, p.nsm})
-      h.addValue(v);
-    h.addString(p.card);
-  }
-  h.addString("masses");
-  for (const auto& c : m.masses) {
-    h.addValue(c.id);
-    h.addValue(c.node);
-    h.addValue(c.mass);
-    vec3(c.offset_basic);
-    mat3(c.inertia);
-  }
-  h.addString("rbe2");
-  for (const auto& r : m.rbe2s) {
-    h.addValue(r.id);
-    h.addValue(r.independent_node);
-    h.addValue(r.components);
-    ids(r.dependent_nodes);
-  }
-  h.addString("rbe3");
+  ContentHash& h_;
+};
+
+template <typename Container>
+std::uint64_t countOf(const Container& c) {
+  return static_cast<std::uint64_t>(c.size());
+}
+
+}  // namespace
+
+void hashModel(ContentHash& h, const FeModel& m) {
+  Fields add(h);
+  add("nodes", countOf(m.nodes));
+  for (const auto& [id, n] : m.nodes)
+    add(id, n.x_basic, n.cd, n.cd_axes, n.permanent_spc);
+  add("elements", countOf(m.elements));
+  for (const auto& [id, e] : m.elements)
+    add(id, static_cast<int>(e.type), e.pid, e.nodes, e.has_orientation_node, e.orientation_node,
+        e.orientation_basic, e.card);
+  add("materials");
+  for (const auto& [id, mat] : m.materials)
+    add(id, mat.E, mat.G, mat.nu, mat.rho);
+  add("properties");
+  for (const auto& [id, p] : m.properties)
+    add(id, static_cast<int>(p.kind), p.mid, p.A, p.I1, p.I2, p.I12, p.J, p.K1, p.K2, p.nsm,
+        p.card);
+  add("masses");
+  for (const auto& c : m.masses)
+    add(c.id, c.node, c.mass, c.offset_basic, c.inertia);
+  add("rbe2");
+  for (const auto& r : m.rbe2s)
+    add(r.id, r.independent_node, r.components, r.dependent_nodes);
+  add("rbe3");
   for (const auto& r : m.rbe3s) {
-    h.addValue(r.id);
-    h.addValue(r.ref_node);
-    h.addValue(r.ref_components);
-    h.addValue(static_cast<std::uint64_t>(r.groups.size()));
-    for (const auto& g : r.groups) {
-      h.addValue(g.weight);
-      h.addValue(g.components);
-      ids(g.nodes);
-    }
+    add(r.id, r.ref_node, r.ref_components, countOf(r.groups));
+    for (const auto& g : r.groups)
+      add(g.weight, g.components, g.nodes);
   }
-  h.addString("spc");
-  for (const auto& s : m.spcs) {
-    h.addValue(s.sid);
-    h.addValue(s.node);
-    h.addValue(s.components);
-    h.addValue(s.value);
-  }
+  add("spc");
+  for (const auto& s : m.spcs)
+    add(s.sid, s.node, s.components, s.value);
 }
 
 ContentHash::Digest reductionKey(const FeModel& model,
                                  const std::vector<PlacedSupernode>& supernodes,
                                  const ReductionSettings& s) {
   ContentHash h;
-  h.addString("ftb reduced part");
-  h.addValue(kReducedPartFormatVersion);
-  h.addValue(kReductionAlgorithmVersion);
+  Fields add(h);
+  add("ftb reduced part", kReducedPartFormatVersion, kReductionAlgorithmVersion);
   hashModel(h, model);
-  h.addString("supernodes");
-  for (const auto& p : supernodes) {
-    h.addString(p.name);
-    h.addValue(p.node);
-    h.addString(p.spider);
-    h.addValue(p.spider_element);
-    h.addValue(static_cast<std::uint64_t>(p.spider_nodes.size()));
-    for (Id id : p.spider_nodes)
-      h.addValue(id);
-  }
-  h.addString("settings");
-  h.addValue(s.modes);
-  h.addValue(s.cutoff_hz);
-  h.addValue(s.max_modes);
-  h.addValue(s.geometric_stiffness);
-  h.addValue(s.load_cases);
-  h.addValue(s.stress_recovery);
-  h.addValue(s.assembly.constraints.apply_spcs);
-  h.addValue(static_cast<std::uint64_t>(s.assembly.constraints.spc_sets.size()));
-  for (Id sid : s.assembly.constraints.spc_sets)
-    h.addValue(sid);
-  h.addValue(static_cast<int>(s.assembly.solid_mass));
-  h.addValue(s.eigen.subspace);
-  h.addValue(s.eigen.max_restarts);
-  h.addValue(s.eigen.tolerance);
+  add("supernodes");
+  for (const auto& p : supernodes)
+    add(p.name, p.node, p.spider, p.spider_element, p.spider_nodes);
+  add("settings", s.modes, s.cutoff_hz, s.max_modes, s.geometric_stiffness, s.load_cases,
+      s.stress_recovery, s.assembly.constraints.apply_spcs, s.assembly.constraints.spc_sets,
+      static_cast<int>(s.assembly.solid_mass), s.eigen.subspace, s.eigen.max_restarts,
+      s.eigen.tolerance);
   return h.digest();
 }
 
