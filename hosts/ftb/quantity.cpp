@@ -441,16 +441,10 @@ std::string describeDimension(const Dimension& dimension) {
 
 double convertToUnit(std::string_view text, std::string_view declared_unit,
                      const SourceLocation& where, const std::string& subject) {
+  // A generic block's parameter (FTB_UNIT_ANY): any unit ftb knows, to SI.
+  if (declared_unit == FTB_UNIT_ANY) return parseQuantity(text, QuantityKind::Any, where, subject);
   const QuantityText q = splitQuantity(text, where, subject);
   if (q.unit.empty()) return q.number;  // a plain number is in the declared unit already
-  if (declared_unit == FTB_UNIT_ANY) {
-    // A generic block's parameter: any unit ftb knows, to SI.
-    std::string why, hint;
-    const std::optional<Unit> unit = parseUnit(q.unit, &why, &hint);
-    if (!unit)
-      throw InputError(where, subject, why + " in '" + std::string(trim(text)) + "'", hint);
-    return q.number * unit->factor_to_si;
-  }
   const std::optional<Unit> target = parseUnit(declared_unit);
   if (!target)
     throw InputError(where, subject,
