@@ -85,6 +85,7 @@ DynamicSolver::DynamicSolver(Mechanism& mechanism, SolverSettings settings, Solv
   scale_.setOnes(n_);
   row_scale_.setOnes(m_);
   force_ref_.setZero(n_);
+  inertia_terms_.setZero(n_);
   M_.setZero(n_, n_);
   A_.setZero(N, N);
   active_.assign(static_cast<size_t>(m_), 1);
@@ -310,16 +311,16 @@ void DynamicSolver::updateRoundoffFloor(double h) {
   // not demand more (a body coming to rest, a controller holding a free crank at set speed).
   const IntegratorParams& p = settings_.integrator;
   const double bh = p.beta * h, bh2 = p.beta * h * h;
+  const double a_factor = std::abs((0.5 - p.beta) / p.beta);
+  // Per DOF once (not per entry of M): the size of the terms u̇_j is formed from.
+  inertia_terms_ = delta_.head(n_).cwiseAbs() / bh2 + u_n_.head(n_).cwiseAbs() / bh +
+                   a_factor * a_n_.head(n_).cwiseAbs() + udot_n_.head(n_).cwiseAbs();
   double floor = 0.0;
   for (const BodySlot& b : bodies_) {
     for (int i = 0; i < b.dofs; ++i) {
       double acc = 0.0;
-      for (int j = 0; j < b.dofs; ++j) {
-        const int gj = b.offset + j;
-        const double terms = std::abs(delta_[gj]) / bh2 + std::abs(u_n_[gj]) / bh +
-                             std::abs((0.5 - p.beta) / p.beta * a_n_[gj]) + std::abs(udot_n_[gj]);
-        acc += std::abs(M_(b.offset + i, gj)) * terms;
-      }
+      for (int j = 0; j < b.dofs; ++j)
+        acc += std::abs(M_(b.offset + i, b.offset + j)) * inertia_terms_[b.offset + j];
       floor = std::max(floor, acc * scale_[b.offset + i]);
     }
   }

@@ -200,7 +200,8 @@ class DynamicSolver {
   VectorXd delta_, u_, udot_, a_, lambda_;
   // work
   VectorXd r_, f_, cf_, phi_, rhs_, scale_, row_scale_, force_ref_;
-  VectorXd jres_;  ///< one joint's equations (≤ 6)
+  VectorXd jres_;           ///< one joint's equations (≤ 6)
+  VectorXd inertia_terms_;  ///< updateRoundoffFloor scratch, one per DOF
   MatrixXd M_, A_, pattern_;
   std::vector<char> active_;
   SolverStatistics stats_;
